@@ -13,7 +13,7 @@
 //! let f = (0..4).fold(MPoly::<Rat>::one(&v), |acc, i| acc + MPoly::var(&v, i)).pow(3);
 //! let g = &f * &(&f + &MPoly::one(&v));
 //! assert_eq!(g.len(), 210);
-//! assert_eq!(g.eval(&vec![Rat::from(1); 4]).unwrap(), Rat::from(64 * 65));
+//! assert_eq!(g.eval(&vec![Rat::from(1); 4]).unwrap(), Rat::from(125 * 126));
 //! ```
 
 mod ops;
