@@ -33,6 +33,8 @@ pub use float::C64;
 pub use gauss::Gauss;
 pub use int::Int;
 pub use mpoly::{MPoly, Show, Style, Vars};
+pub use param::{Param, ParamSpace};
+pub use series::Series;
 
 pub use rat::Rat;
 pub use ring::{Field, Ring, ToF64};

@@ -1,1 +1,436 @@
-//! placeholder
+//! Parametric coefficients: polynomials over Q in named parameters, divided by products of
+//! powers of a few designated factors.
+//!
+//! A normal form with symbolic parameters only ever divides by a handful of known quantities
+//! (here the frequency combinations f1+f2 and f1-f2). Keeping those as the only allowed
+//! denominators keeps every coefficient exact and canonical without multivariate gcd: after each
+//! operation a designated factor is cancelled as long as it divides the numerator.
+
+use crate::mpoly::{MPoly, Show, ShowParts, Style, Vars};
+use crate::rat::Rat;
+use crate::ring::{Field, Ring};
+use crate::Error;
+use std::fmt;
+use std::sync::Arc;
+
+/// The parameters and the designated denominator factors.
+#[derive(Debug, PartialEq)]
+pub struct ParamSpace {
+    vars: Arc<Vars>,
+    factors: Vec<MPoly<Rat>>,
+}
+
+impl ParamSpace {
+    /// Parameters with the given names and designated factors (polynomials in them, each of
+    /// positive degree and primitive, so that a factored display is unique).
+    pub fn new<S: AsRef<str>>(params: &[S], factors: Vec<MPoly<Rat>>) -> Result<Arc<ParamSpace>, Error> {
+        let vars = Vars::new(params)?;
+        let mut fs = Vec::new();
+        for f in factors {
+            let f = f.embed(&vars)?;
+            if f.degree().unwrap_or(0) == 0 {
+                return Err(Error::NotDesignated(format!("the constant {f} (a designated factor must have positive degree)")));
+            }
+            fs.push(f.primitive().1);
+        }
+        Ok(Arc::new(ParamSpace { vars, factors: fs }))
+    }
+    /// The paper's parameters f1, f2, mu with designated factors f1+f2 and f1-f2.
+    pub fn standard() -> Arc<ParamSpace> {
+        let vars = Vars::new(&["f1", "f2", "mu"]).expect("valid names");
+        let f1 = MPoly::<Rat>::var(&vars, 0);
+        let f2 = MPoly::<Rat>::var(&vars, 1);
+        ParamSpace::new(&["f1", "f2", "mu"], vec![&f1 + &f2, &f1 - &f2]).expect("valid factors")
+    }
+    pub fn vars(&self) -> &Arc<Vars> {
+        &self.vars
+    }
+    pub fn factors(&self) -> &[MPoly<Rat>] {
+        &self.factors
+    }
+    /// The parameter called `name`.
+    pub fn param(self: &Arc<Self>, name: &str) -> Result<Param, Error> {
+        Ok(Param::from_poly(self, MPoly::var_named(&self.vars, name)?))
+    }
+    /// Designated factor `k` as a coefficient.
+    pub fn factor(self: &Arc<Self>, k: usize) -> Param {
+        Param::from_poly(self, self.factors[k].clone())
+    }
+}
+
+/// `num / prod_k factor_k^den[k]`, with no designated factor of positive `den[k]` dividing
+/// `num`. A value without a space is a plain rational, usable with any space.
+///
+/// ```
+/// use kamnf_poly::{ParamSpace, Ring};
+/// let s = ParamSpace::standard();
+/// let (f1, f2) = (s.param("f1").unwrap(), s.param("f2").unwrap());
+/// let x = f1.mul(&f1).sub(&f2.mul(&f2)).div_factor(1, 2); // (f1^2-f2^2)/(f1-f2)^2
+/// assert_eq!(x.to_string(), "(f1 + f2)/(f1 - f2)");
+/// ```
+#[derive(Clone, Debug)]
+pub struct Param {
+    space: Option<Arc<ParamSpace>>,
+    num: MPoly<Rat>,
+    den: Vec<u32>,
+}
+
+impl PartialEq for Param {
+    fn eq(&self, other: &Self) -> bool {
+        // canonical forms: compare numerators and denominators, padding absent exponents
+        let n = self.den.len().max(other.den.len());
+        (0..n).all(|k| self.den.get(k).unwrap_or(&0) == other.den.get(k).unwrap_or(&0)) && self.num == other.num
+    }
+}
+
+impl Param {
+    /// A rational constant.
+    pub fn from_rat(c: Rat) -> Param {
+        Param { space: None, num: MPoly::constant(&Vars::none(), c), den: Vec::new() }
+    }
+    /// A polynomial in the parameters, no denominator.
+    pub fn from_poly(space: &Arc<ParamSpace>, p: MPoly<Rat>) -> Param {
+        let p = p.add(&MPoly::zero(&space.vars));
+        Param { space: Some(space.clone()), den: vec![0; space.factors.len()], num: p }
+    }
+    pub fn space(&self) -> Option<&Arc<ParamSpace>> {
+        self.space.as_ref()
+    }
+    /// The numerator polynomial.
+    pub fn numer(&self) -> &MPoly<Rat> {
+        &self.num
+    }
+    /// Exponents of the designated factors in the denominator.
+    pub fn denom_exps(&self) -> &[u32] {
+        &self.den
+    }
+    /// The rational value, if the coefficient is constant.
+    pub fn as_rat(&self) -> Option<Rat> {
+        if self.num.is_constant() && self.den.iter().all(|&e| e == 0) {
+            Some(self.num.constant_term())
+        } else {
+            None
+        }
+    }
+
+    fn join_space(&self, other: &Param) -> Option<Arc<ParamSpace>> {
+        match (&self.space, &other.space) {
+            (Some(a), Some(b)) => {
+                assert!(Arc::ptr_eq(a, b) || a == b, "coefficients from different parameter spaces");
+                Some(a.clone())
+            }
+            (Some(a), None) | (None, Some(a)) => Some(a.clone()),
+            (None, None) => None,
+        }
+    }
+    fn lift(&self, space: &Arc<ParamSpace>) -> (MPoly<Rat>, Vec<u32>) {
+        let mut den = self.den.clone();
+        den.resize(space.factors.len(), 0);
+        (self.num.add(&MPoly::zero(&space.vars)), den)
+    }
+    /// Cancels designated factors of the denominator that divide the numerator.
+    fn reduce(space: Option<Arc<ParamSpace>>, mut num: MPoly<Rat>, mut den: Vec<u32>) -> Param {
+        if let Some(s) = &space {
+            if num.is_zero() {
+                den.iter_mut().for_each(|e| *e = 0);
+            }
+            for (k, f) in s.factors.iter().enumerate() {
+                while den[k] > 0 {
+                    match num.div_exact(f) {
+                        Some(q) => {
+                            num = q;
+                            den[k] -= 1;
+                        }
+                        None => break,
+                    }
+                }
+            }
+        }
+        Param { space, num, den }
+    }
+    /// `self / factor_k^e`.
+    pub fn div_factor(&self, k: usize, e: u32) -> Param {
+        let space = self.space.clone().expect("div_factor needs a parameter space");
+        assert!(k < space.factors.len(), "no designated factor {k}");
+        let (num, mut den) = self.lift(&space);
+        den[k] += e;
+        Param::reduce(Some(space), num, den)
+    }
+    /// `self / d`, allowed when `d` is a non-zero rational times a product of designated
+    /// factors; otherwise [`Error::NotDesignated`].
+    pub fn div(&self, d: &Param) -> Result<Param, Error> {
+        let space = self.join_space(d);
+        if d.is_zero() {
+            return Err(Error::DivisionByZero("a zero coefficient".into()));
+        }
+        let Some(space) = space else {
+            let q = self.num.constant_term().div(&d.num.constant_term()).expect("non-zero");
+            return Ok(Param::from_rat(q));
+        };
+        let (mut dn, dd) = d.lift(&space);
+        let mut mult = vec![0u32; space.factors.len()];
+        for (k, f) in space.factors.iter().enumerate() {
+            while let Some(q) = dn.div_exact(f) {
+                if dn.is_constant() {
+                    break;
+                }
+                dn = q;
+                mult[k] += 1;
+            }
+        }
+        if !dn.is_constant() {
+            return Err(Error::NotDesignated(d.show(Style::Text)));
+        }
+        let c = dn.constant_term().inv().expect("non-zero constant");
+        let (num, mut den) = self.lift(&space);
+        // self / (c * prod f^mult / prod f^dd) = self * prod f^dd / (c prod f^mult)
+        let mut num = num.scale(&c);
+        for (k, f) in space.factors.iter().enumerate() {
+            num = num.mul(&f.pow(dd[k]));
+            den[k] += mult[k];
+        }
+        Ok(Param::reduce(Some(space), num, den))
+    }
+    /// Exact value at a rational point (one value per parameter, in the space's order).
+    pub fn eval(&self, point: &[Rat]) -> Result<Rat, Error> {
+        let Some(space) = &self.space else {
+            return Ok(self.num.constant_term());
+        };
+        let n = self.num.eval(point)?;
+        let mut d = Rat::one();
+        for (k, f) in space.factors.iter().enumerate() {
+            if self.den[k] > 0 {
+                let v = f.eval(point)?;
+                if v.is_zero() {
+                    return Err(Error::DivisionByZero(format!("{f} vanishes at this point")));
+                }
+                d = d.mul(&v.pow(self.den[k]));
+            }
+        }
+        Ok(n.div(&d).expect("non-zero denominator"))
+    }
+    /// Value in floating point at a point given in `f64`.
+    pub fn eval_f64(&self, point: &[f64]) -> Result<f64, Error> {
+        let Some(space) = &self.space else {
+            return Ok(crate::ToF64::to_f64(&self.num.constant_term()));
+        };
+        let mut v = self.num.eval_f64(point)?;
+        for (k, f) in space.factors.iter().enumerate() {
+            if self.den[k] > 0 {
+                v /= f.eval_f64(point)?.powi(self.den[k] as i32);
+            }
+        }
+        Ok(v)
+    }
+
+    /// The factored form `c * prod f_k^{a_k} * rest / prod f_k^{b_k}`: rational content `c`,
+    /// designated factors pulled out of the numerator, `rest` primitive.
+    pub fn factored(&self) -> Factored {
+        let (c, mut rest) = self.num.primitive();
+        let mut up = Vec::new();
+        if let Some(s) = &self.space {
+            for f in &s.factors {
+                let mut a = 0;
+                while !rest.is_constant() {
+                    match rest.div_exact(f) {
+                        Some(q) => {
+                            rest = q;
+                            a += 1;
+                        }
+                        None => break,
+                    }
+                }
+                up.push(a);
+            }
+        }
+        let (c2, rest) = rest.primitive();
+        Factored { content: c.mul(&c2), up, rest, down: self.den.clone() }
+    }
+}
+
+/// See [`Param::factored`].
+pub struct Factored {
+    pub content: Rat,
+    pub up: Vec<u32>,
+    pub rest: MPoly<Rat>,
+    pub down: Vec<u32>,
+}
+
+fn power(base: &str, e: u32, style: Style) -> String {
+    match (e, style) {
+        (1, _) => format!("({base})"),
+        (_, Style::Latex) => format!("({base})^{{{e}}}"),
+        _ => format!("({base})^{e}"),
+    }
+}
+
+impl Show for Param {
+    fn show_parts(&self, style: Style) -> ShowParts {
+        let Some(space) = &self.space else {
+            return self.num.constant_term().show_parts(style);
+        };
+        if self.num.is_zero() {
+            return ShowParts { negative: false, body: "0".into(), atom: true };
+        }
+        let f = self.factored();
+        let names = |k: usize| space.factors[k].show_as(style);
+        let mut factors: Vec<String> = Vec::new();
+        let (cn, cd) = (f.content.numer().abs(), f.content.denom());
+        let mut dens: Vec<String> = Vec::new();
+        if !cd.is_one() {
+            dens.push(cd.to_string());
+        }
+        for (k, &e) in f.up.iter().enumerate() {
+            if e > 0 {
+                factors.push(power(&names(k), e, style));
+            }
+        }
+        if !f.rest.is_constant() {
+            factors.push(if f.rest.len() == 1 { f.rest.show_as(style) } else { format!("({})", f.rest.show_as(style)) });
+        }
+        for (k, &e) in f.down.iter().enumerate() {
+            if e > 0 {
+                dens.push(power(&names(k), e, style));
+            }
+        }
+        let sep = if style == Style::Latex { " " } else { "*" };
+        if !cn.is_one() || factors.is_empty() {
+            factors.insert(0, cn.to_string());
+        }
+        let top = factors.join(sep);
+        let body = match (dens.is_empty(), style) {
+            (true, _) => top,
+            (false, Style::Latex) => format!("\\frac{{{top}}}{{{}}}", dens.join(" ")),
+            (false, _) if dens.len() == 1 => format!("{top}/{}", dens[0]),
+            (false, _) => format!("{top}/({})", dens.join("*")),
+        };
+        // A product with no denominator can stand as a factor; a quotient gets parentheses in
+        // text so that `(a/b)*w1` is not misread.
+        let atom = dens.is_empty() || style == Style::Latex;
+        ShowParts { negative: f.content.is_negative(), body, atom }
+    }
+}
+
+impl fmt::Display for Param {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.show(Style::Text))
+    }
+}
+
+impl Ring for Param {
+    fn zero() -> Self {
+        Param::from_rat(Rat::zero())
+    }
+    fn one() -> Self {
+        Param::from_rat(Rat::one())
+    }
+    fn is_zero(&self) -> bool {
+        self.num.is_zero()
+    }
+    fn from_i64(n: i64) -> Self {
+        Param::from_rat(Rat::from(n))
+    }
+    fn add(&self, rhs: &Self) -> Self {
+        let Some(space) = self.join_space(rhs) else {
+            return Param::from_rat(self.num.constant_term().add(&rhs.num.constant_term()));
+        };
+        let (a, da) = self.lift(&space);
+        let (b, db) = rhs.lift(&space);
+        if da == db {
+            return Param::reduce(Some(space), a.add(&b), da);
+        }
+        let mut a = a;
+        let mut b = b;
+        let mut den = da.clone();
+        for (k, f) in space.factors.iter().enumerate() {
+            let m = da[k].max(db[k]);
+            if da[k] < m {
+                a = a.mul(&f.pow(m - da[k]));
+            }
+            if db[k] < m {
+                b = b.mul(&f.pow(m - db[k]));
+            }
+            den[k] = m;
+        }
+        Param::reduce(Some(space), a.add(&b), den)
+    }
+    fn sub(&self, rhs: &Self) -> Self {
+        self.add(&rhs.neg())
+    }
+    fn mul(&self, rhs: &Self) -> Self {
+        let Some(space) = self.join_space(rhs) else {
+            return Param::from_rat(self.num.constant_term().mul(&rhs.num.constant_term()));
+        };
+        let (a, da) = self.lift(&space);
+        let (b, db) = rhs.lift(&space);
+        let den: Vec<u32> = da.iter().zip(&db).map(|(x, y)| x + y).collect();
+        let cancel = da.iter().zip(&db).any(|(x, y)| x + y > 0);
+        let num = a.mul(&b);
+        if cancel {
+            Param::reduce(Some(space), num, den)
+        } else {
+            Param { space: Some(space), num, den }
+        }
+    }
+    fn neg(&self) -> Self {
+        Param { space: self.space.clone(), num: self.num.neg(), den: self.den.clone() }
+    }
+}
+
+crate::ring_ops!(Param);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn s() -> Arc<ParamSpace> {
+        ParamSpace::standard()
+    }
+
+    #[test]
+    fn factors_cancel_after_operations() {
+        let s = s();
+        let (f1, f2) = (s.param("f1").unwrap(), s.param("f2").unwrap());
+        let a = f1.clone().div_factor(0, 1); // f1/(f1+f2)
+        let b = f2.clone().div_factor(0, 1); // f2/(f1+f2)
+        assert_eq!(a.add(&b), Param::one());
+        let c = f1.sub(&f2).div_factor(1, 3);
+        assert_eq!(c.denom_exps(), &[0, 2]);
+        assert_eq!(c.mul(&s.factor(1)).mul(&s.factor(1)), Param::one());
+    }
+
+    #[test]
+    fn division_only_by_designated_products() {
+        let s = s();
+        let (f1, f2, mu) = (s.param("f1").unwrap(), s.param("f2").unwrap(), s.param("mu").unwrap());
+        let d = f1.add(&f2).mul(&f1.sub(&f2)).mul(&Param::from_i64(-3));
+        let q = mu.div(&d).unwrap();
+        assert_eq!(q.mul(&d), mu);
+        assert!(matches!(mu.div(&f1), Err(Error::NotDesignated(_))));
+        assert!(matches!(mu.div(&Param::zero()), Err(Error::DivisionByZero(_))));
+    }
+
+    #[test]
+    fn evaluation_and_vanishing_denominators() {
+        let s = s();
+        let f1 = s.param("f1").unwrap();
+        let x = f1.div_factor(1, 2);
+        let v = x.eval(&[Rat::from(3), Rat::from(1), Rat::from(0)]).unwrap();
+        assert_eq!(v, "3/4".parse().unwrap());
+        assert!(matches!(x.eval(&[Rat::from(1), Rat::from(1), Rat::from(0)]), Err(Error::DivisionByZero(_))));
+        assert!((x.eval_f64(&[3.0, 1.0, 0.0]).unwrap() - 0.75).abs() < 1e-15);
+    }
+
+    #[test]
+    fn factored_display_in_the_papers_style() {
+        let s = s();
+        let (f1, f2, mu) = (s.param("f1").unwrap(), s.param("f2").unwrap(), s.param("mu").unwrap());
+        let p = s.factor(0).pow(5).mul(&s.factor(1).pow(2)).mul(&Param::from_i64(128)).mul(&mu.sub(&f1.mul(&f2)));
+        // mu - f1*f2 = -(f1*f2 - mu): the primitive part leads with a positive coefficient
+        assert_eq!(p.show(Style::Text), "-128*(f1 + f2)^5*(f1 - f2)^2*(f1*f2 - mu)");
+        let q = p.neg().div_factor(1, 4);
+        assert_eq!(q.show(Style::Text), "128*(f1 + f2)^5*(f1*f2 - mu)/(f1 - f2)^2");
+        assert_eq!(q.show(Style::Latex), "\\frac{128 (f_{1} + f_{2})^{5} (f_{1} f_{2} - \\mu)}{(f_{1} - f_{2})^{2}}");
+        assert_eq!(Param::from_rat("-3/4".parse().unwrap()).show(Style::Text), "-3/4");
+    }
+}

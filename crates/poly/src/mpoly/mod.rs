@@ -466,6 +466,46 @@ impl<R: Field> MPoly<R> {
     pub fn div_scalar(&self, c: &R) -> Option<Self> {
         c.inv().map(|i| self.scale(&i))
     }
+    /// The quotient `self / d` when `d` divides `self` exactly, else `None`.
+    ///
+    /// Division by one polynomial in a fixed monomial order leaves a unique remainder, which
+    /// is zero exactly when `d` divides `self`; the remainder is kept in an ordered map so each
+    /// step costs a logarithm, not a merge.
+    pub fn div_exact(&self, d: &Self) -> Option<Self> {
+        if d.is_zero() {
+            return None;
+        }
+        let vars = self.common_vars(d);
+        let l = &vars.layout;
+        let (lm, lc_inv) = (d.exps[0], d.coeffs[0].inv()?);
+        let mut rem: std::collections::BTreeMap<u64, R> = self.exps.iter().copied().zip(self.coeffs.iter().cloned()).collect();
+        let mut q: Vec<(u64, R)> = Vec::new();
+        while let Some((m, c)) = rem.pop_last() {
+            if !l.divides(lm, m) {
+                return None;
+            }
+            let qm = l.div(m, lm);
+            let qc = c.mul(&lc_inv);
+            for (&dm, dc) in d.exps[1..].iter().zip(&d.coeffs[1..]) {
+                let t = l.mul_unchecked(qm, dm);
+                let v = qc.mul(dc);
+                match rem.entry(t) {
+                    std::collections::btree_map::Entry::Occupied(mut e) => {
+                        e.get_mut().sub_assign(&v);
+                        if e.get().is_zero() {
+                            e.remove();
+                        }
+                    }
+                    std::collections::btree_map::Entry::Vacant(e) => {
+                        e.insert(v.neg());
+                    }
+                }
+            }
+            q.push((qm, qc));
+        }
+        // quotient terms were produced in descending order
+        Some(Self::from_sorted(&vars, q.into_iter().unzip()))
+    }
 }
 
 macro_rules! mpoly_ops {
@@ -534,5 +574,36 @@ impl<'de, R: Ring + serde::Deserialize<'de>> serde::Deserialize<'de> for MPoly<R
         let raw: Raw<R> = Raw::deserialize(d)?;
         let vars = Vars::new(&raw.vars).map_err(serde::de::Error::custom)?;
         MPoly::from_terms(&vars, raw.terms).map_err(serde::de::Error::custom)
+    }
+}
+
+impl MPoly<crate::Rat> {
+    /// The rational `c` with `self = c * p`, `p` having coprime integer coefficients and a
+    /// positive leading coefficient; zero for the zero polynomial.
+    pub fn content(&self) -> crate::Rat {
+        use crate::{Int, Rat};
+        if self.is_zero() {
+            return Rat::zero();
+        }
+        let (mut g, mut l) = (Int::from(0), Int::from(1));
+        for c in &self.coeffs {
+            g = g.gcd(&c.numer());
+            l = l.lcm(&c.denom());
+        }
+        let c = Rat::new(g, l).expect("lcm of denominators is non-zero");
+        if self.coeffs[0].is_negative() {
+            c.neg()
+        } else {
+            c
+        }
+    }
+    /// `(content, primitive part)`, see [`MPoly::content`].
+    pub fn primitive(&self) -> (crate::Rat, Self) {
+        let c = self.content();
+        if c.is_zero() {
+            return (c, self.clone());
+        }
+        let p = self.div_scalar(&c).expect("content is non-zero");
+        (c, p)
     }
 }
