@@ -1,0 +1,91 @@
+//! Step 4: Lie-series normalisation in the invariants, degree by degree.
+//!
+//! At step k the Hamiltonian is in normal form below degree k (in w; degree 2k in (Q, P)).
+//! The generating function G of degree k solves eq. (homological),
+//! `H_k + {G, H_1} = N_k(w1, w2)`, and H becomes `exp(ad_G) H = H + {G,H} + {G,{G,H}}/2! + ...`,
+//! truncated at the requested order: `{G, H_i}` has degree `k + i - 1`.
+
+use crate::homological::solve;
+use crate::invariants::{bracket, reduce};
+use crate::scalar::Scalar;
+use kamnf_poly::{Error, MPoly, Rat, Ring};
+
+/// Homogeneous parts `parts[d]` (degree d in w) of a polynomial in the invariants.
+pub fn split<S: Scalar>(h: &MPoly<S>, n: u32) -> Vec<MPoly<S>> {
+    (0..=n).map(|d| h.homogeneous_part(d)).collect()
+}
+
+/// The result of [`normalize`].
+#[derive(Clone, Debug)]
+pub struct Normalized<S> {
+    /// `h[k]`: the normal form part of degree k in (w1, w2) (degree 2k in (Q, P)), k = 0..=n.
+    pub h: Vec<MPoly<S>>,
+    /// `g[k]`: the generating function used at step k (zero for k < 2).
+    pub g: Vec<MPoly<S>>,
+}
+
+/// `exp(ad_G) H = H + {G,H} + {G,{G,H}}/2! + ...` on homogeneous parts, truncated at the
+/// top degree, for any bracket that maps degrees (d, deg G) to `d + shift`. Both routes use it.
+pub fn lie_transform<R: Ring>(
+    parts: &[MPoly<R>],
+    g: &MPoly<R>,
+    shift: usize,
+    bracket: impl Fn(&MPoly<R>, &MPoly<R>) -> MPoly<R>,
+    recip: impl Fn(i64) -> R,
+) -> Vec<MPoly<R>> {
+    let n = parts.len() - 1;
+    let mut acc = parts.to_vec();
+    let mut term = parts.to_vec();
+    for j in 1i64.. {
+        let mut next: Vec<MPoly<R>> = vec![MPoly::zero(g.vars()); n + 1];
+        let mut any = false;
+        let inv = recip(j);
+        for d in 0..=n {
+            if d + shift > n || term[d].is_zero() {
+                continue;
+            }
+            let b = bracket(g, &term[d]).scale(&inv);
+            if !b.is_zero() {
+                any = true;
+                next[d + shift] = &next[d + shift] + &b;
+            }
+        }
+        if !any {
+            break;
+        }
+        for d in 0..=n {
+            acc[d] = &acc[d] + &next[d];
+        }
+        term = next;
+    }
+    acc
+}
+
+/// Normalises `h` (a polynomial in w1, w2, v3, v4 whose degree-1 part is
+/// `omega1 w1 - omega2 w2`) through degree `n`.
+pub fn normalize<S: Scalar>(
+    h: &MPoly<S>,
+    n: u32,
+    omega1: &S,
+    omega2: &S,
+) -> Result<Normalized<S>, Error> {
+    let big_omega = omega1.sub(omega2);
+    if big_omega.is_zero() {
+        return Err(Error::DivisionByZero(
+            "omega1 = omega2: the normal form is resonant".into(),
+        ));
+    }
+    let mut parts = split(&reduce(h), n);
+    let mut gens = vec![MPoly::zero(h.vars()); n as usize + 1];
+    for k in 2..=n {
+        let (gp, _) = solve(&parts[k as usize], S::from_rat);
+        // {G, H1} = Omega L G must equal N_k - H_k = -L G'
+        let inv = S::one().div(&big_omega)?.neg();
+        let g = gp.scale(&inv);
+        parts = lie_transform(&parts, &g, k as usize - 1, bracket, |j| {
+            S::from_rat(Rat::new(1.into(), j.into()).expect("j > 0"))
+        });
+        gens[k as usize] = g;
+    }
+    Ok(Normalized { h: parts, g: gens })
+}
