@@ -1,1 +1,72 @@
-fn main() {}
+//! `kamnf`: re-derive and machine-check the KAM stability proof of Patrick, Roberts & Wulff.
+//!
+//! Every subcommand computes what it prints. Errors are one line on stderr with exit code 2;
+//! a check that fails exits with code 1.
+
+mod commands;
+mod output;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "kamnf",
+    version,
+    about = "Exact normal forms, twist determinants and KAM stability certificates",
+    after_help = "Examples:\n  kamnf normal-form --order 4\n  kamnf normal-form --at f1=3,f2=1,mu=1/2 --format json\n  kamnf errata"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// The normal form H2, H4, ..., H2N of eq. (HamToBeNormaled), symbolic or at a point.
+    NormalForm(commands::normal_form::Args),
+    /// Every disagreement between the engine and the printed paper.
+    Errata(commands::errata::Args),
+}
+
+/// What a subcommand returns: the text to print, and whether every check held.
+pub struct Outcome {
+    pub text: String,
+    pub ok: bool,
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+                print!("{e}");
+                return ExitCode::SUCCESS;
+            }
+            let msg = e.to_string();
+            let first = msg.lines().next().unwrap_or("invalid arguments").trim_start_matches("error: ");
+            eprintln!("kamnf: {first} (see kamnf --help)");
+            return ExitCode::from(2);
+        }
+    };
+    let result = match cli.command {
+        Some(Command::NormalForm(a)) => commands::normal_form::run(&a),
+        Some(Command::Errata(a)) => commands::errata::run(&a),
+        None => commands::normal_form::run(&commands::normal_form::Args::default()),
+    };
+    match result {
+        Ok(out) => {
+            print!("{}", out.text);
+            if out.ok {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
+            }
+        }
+        Err(msg) => {
+            eprintln!("kamnf: {msg}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -38,8 +38,7 @@ pub use series::Series;
 
 pub use rat::Rat;
 pub use ring::{Field, Ring, ToF64};
-
-
+pub use upoly::UPoly;
 
 /// What can go wrong with input that reaches this crate.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -66,14 +65,23 @@ impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Error::Parse(m) => write!(f, "parse error: {m}"),
-            Error::UnknownVariable(n, known) => write!(f, "unknown variable '{n}' (known: {known})"),
+            Error::UnknownVariable(n, known) => {
+                write!(f, "unknown variable '{n}' (known: {known})")
+            }
             Error::BadName(n) => write!(f, "bad variable name '{n}'"),
             Error::TooManyVariables(n) => {
-                write!(f, "{n} variables: a polynomial here has at most {}", mpoly::MAX_VARS)
+                write!(
+                    f,
+                    "{n} variables: a polynomial here has at most {}",
+                    mpoly::MAX_VARS
+                )
             }
             Error::ExponentOverflow(m) => write!(f, "exponent too large: at most {m} here"),
             Error::Arity(g, e) => write!(f, "{g} values given where {e} are needed"),
-            Error::NotDesignated(m) => write!(f, "cannot divide by {m}: not a product of designated factors"),
+            Error::NotDesignated(m) => write!(
+                f,
+                "cannot divide by {m}: not a product of designated factors"
+            ),
             Error::DivisionByZero(m) => write!(f, "division by zero: {m}"),
         }
     }

@@ -123,9 +123,10 @@ impl Rat {
     pub fn floor(&self) -> Int {
         Int::from_big(self.to_big().floor().to_integer())
     }
-    /// `self^e` for any integer `e`; `None` for a negative power of zero.
+    /// `self^e` for any integer `e`; `None` for a negative power of zero, or an exponent
+    /// past `u32::MAX` (whose result could not be stored anyway unless it is 0 or ±1).
     pub fn powi(&self, e: i64) -> Option<Rat> {
-        let p = Ring::pow(self, e.unsigned_abs() as u32);
+        let p = Ring::pow(self, u32::try_from(e.unsigned_abs()).ok()?);
         if e < 0 {
             p.inv()
         } else {
@@ -243,7 +244,9 @@ impl PartialOrd for Rat {
 impl Ord for Rat {
     fn cmp(&self, other: &Self) -> Ordering {
         match (self, other) {
-            (Rat::Small(a, b), Rat::Small(c, d)) => (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128)),
+            (Rat::Small(a, b), Rat::Small(c, d)) => {
+                (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128))
+            }
             _ => self.to_big().cmp(&other.to_big()),
         }
     }
@@ -285,7 +288,11 @@ impl fmt::Debug for Rat {
 impl FromStr for Rat {
     type Err = crate::Error;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let bad = || crate::Error::Parse(format!("'{s}' is not a rational number (write p/q or a decimal)"));
+        let bad = || {
+            crate::Error::Parse(format!(
+                "'{s}' is not a rational number (write p/q or a decimal)"
+            ))
+        };
         let t = s.trim();
         if t.is_empty() {
             return Err(bad());
@@ -293,7 +300,8 @@ impl FromStr for Rat {
         if let Some((n, d)) = t.split_once('/') {
             let n: Int = n.trim().parse().map_err(|_| bad())?;
             let d: Int = d.trim().parse().map_err(|_| bad())?;
-            return Rat::new(n, d).ok_or_else(|| crate::Error::Parse(format!("'{s}' has a zero denominator")));
+            return Rat::new(n, d)
+                .ok_or_else(|| crate::Error::Parse(format!("'{s}' has a zero denominator")));
         }
         let (mant, exp) = match t.find(['e', 'E']) {
             Some(i) => (&t[..i], t[i + 1..].parse::<i32>().map_err(|_| bad())?),
@@ -304,7 +312,9 @@ impl FromStr for Rat {
             None => (false, mant.strip_prefix('+').unwrap_or(mant)),
         };
         let (ip, fp) = body.split_once('.').unwrap_or((body, ""));
-        if (ip.is_empty() && fp.is_empty()) || !ip.chars().chain(fp.chars()).all(|c| c.is_ascii_digit()) {
+        if (ip.is_empty() && fp.is_empty())
+            || !ip.chars().chain(fp.chars()).all(|c| c.is_ascii_digit())
+        {
             return Err(bad());
         }
         if exp.unsigned_abs() > 10_000 {

@@ -10,7 +10,7 @@ pub mod layout;
 mod show;
 
 pub use layout::{Layout, MAX_VARS};
-pub use show::{latex_name, Show, ShowParts, Style};
+pub use show::{join_terms, latex_name, term_body, Show, ShowParts, Style};
 
 use crate::ring::{Field, Ring, ToF64};
 use crate::Error;
@@ -101,7 +101,11 @@ impl<R: Ring> PartialEq for MPoly<R> {
 
 impl<R: Ring> MPoly<R> {
     pub fn zero(vars: &Arc<Vars>) -> Self {
-        MPoly { vars: vars.clone(), exps: Vec::new(), coeffs: Vec::new() }
+        MPoly {
+            vars: vars.clone(),
+            exps: Vec::new(),
+            coeffs: Vec::new(),
+        }
     }
     pub fn one(vars: &Arc<Vars>) -> Self {
         Self::constant(vars, R::one())
@@ -110,14 +114,22 @@ impl<R: Ring> MPoly<R> {
         if c.is_zero() {
             return Self::zero(vars);
         }
-        MPoly { vars: vars.clone(), exps: vec![0], coeffs: vec![c] }
+        MPoly {
+            vars: vars.clone(),
+            exps: vec![0],
+            coeffs: vec![c],
+        }
     }
     /// The variable with index `i`. Panics if `i` is out of range (a programming error;
     /// user-facing code goes through [`MPoly::var_named`]).
     pub fn var(vars: &Arc<Vars>, i: usize) -> Self {
         assert!(i < vars.len(), "variable index {i} out of range");
         let m = vars.layout.var_pow(i, 1).expect("exponent 1 fits");
-        MPoly { vars: vars.clone(), exps: vec![m], coeffs: vec![R::one()] }
+        MPoly {
+            vars: vars.clone(),
+            exps: vec![m],
+            coeffs: vec![R::one()],
+        }
     }
     pub fn var_named(vars: &Arc<Vars>, name: &str) -> Result<Self, Error> {
         Ok(Self::var(vars, vars.index(name)?))
@@ -128,10 +140,21 @@ impl<R: Ring> MPoly<R> {
             return Err(Error::Arity(e.len(), vars.len()));
         }
         let m = vars.layout.pack(e)?;
-        Ok(if c.is_zero() { Self::zero(vars) } else { MPoly { vars: vars.clone(), exps: vec![m], coeffs: vec![c] } })
+        Ok(if c.is_zero() {
+            Self::zero(vars)
+        } else {
+            MPoly {
+                vars: vars.clone(),
+                exps: vec![m],
+                coeffs: vec![c],
+            }
+        })
     }
     /// Builds a polynomial from terms in any order; like terms are added.
-    pub fn from_terms(vars: &Arc<Vars>, terms: impl IntoIterator<Item = (Vec<u32>, R)>) -> Result<Self, Error> {
+    pub fn from_terms(
+        vars: &Arc<Vars>,
+        terms: impl IntoIterator<Item = (Vec<u32>, R)>,
+    ) -> Result<Self, Error> {
         let mut v = Vec::new();
         for (e, c) in terms {
             if e.len() != vars.len() {
@@ -143,7 +166,7 @@ impl<R: Ring> MPoly<R> {
     }
     /// From packed terms in any order; like terms are added.
     pub fn from_packed(vars: &Arc<Vars>, mut v: Vec<(u64, R)>) -> Self {
-        v.sort_by(|a, b| b.0.cmp(&a.0));
+        v.sort_by_key(|t| std::cmp::Reverse(t.0));
         let mut exps: Vec<u64> = Vec::with_capacity(v.len());
         let mut coeffs: Vec<R> = Vec::with_capacity(v.len());
         for (m, c) in v {
@@ -162,16 +185,32 @@ impl<R: Ring> MPoly<R> {
             exps.pop();
             coeffs.pop();
         }
-        MPoly { vars: vars.clone(), exps, coeffs }
+        MPoly {
+            vars: vars.clone(),
+            exps,
+            coeffs,
+        }
     }
     /// From terms already sorted descending with distinct monomials; zero coefficients dropped.
     pub(crate) fn from_sorted(vars: &Arc<Vars>, (exps, coeffs): Terms<R>) -> Self {
         debug_assert!(exps.windows(2).all(|w| w[0] > w[1]));
         if coeffs.iter().any(|c| c.is_zero()) {
-            let (e, c): (Vec<u64>, Vec<R>) = exps.into_iter().zip(coeffs).filter(|(_, c)| !c.is_zero()).unzip();
-            return MPoly { vars: vars.clone(), exps: e, coeffs: c };
+            let (e, c): (Vec<u64>, Vec<R>) = exps
+                .into_iter()
+                .zip(coeffs)
+                .filter(|(_, c)| !c.is_zero())
+                .unzip();
+            return MPoly {
+                vars: vars.clone(),
+                exps: e,
+                coeffs: c,
+            };
         }
-        MPoly { vars: vars.clone(), exps, coeffs }
+        MPoly {
+            vars: vars.clone(),
+            exps,
+            coeffs,
+        }
     }
 
     pub fn vars(&self) -> &Arc<Vars> {
@@ -187,6 +226,10 @@ impl<R: Ring> MPoly<R> {
     pub fn is_zero(&self) -> bool {
         self.coeffs.is_empty()
     }
+    /// No terms: the zero polynomial.
+    pub fn is_empty(&self) -> bool {
+        self.coeffs.is_empty()
+    }
     pub fn is_constant(&self) -> bool {
         self.exps.is_empty() || (self.exps.len() == 1 && self.exps[0] == 0)
     }
@@ -199,7 +242,10 @@ impl<R: Ring> MPoly<R> {
     }
     /// Terms in descending lex order: exponent vector and coefficient.
     pub fn terms(&self) -> impl Iterator<Item = (Vec<u32>, &R)> + '_ {
-        self.exps.iter().zip(&self.coeffs).map(move |(&m, c)| (self.vars.layout.unpack(m), c))
+        self.exps
+            .iter()
+            .zip(&self.coeffs)
+            .map(move |(&m, c)| (self.vars.layout.unpack(m), c))
     }
     /// Packed monomials and coefficients, for kernels.
     pub fn raw(&self) -> TermsRef<'_, R> {
@@ -227,7 +273,10 @@ impl<R: Ring> MPoly<R> {
     }
     /// Degree in one variable; `None` for the zero polynomial.
     pub fn degree_in(&self, var: usize) -> Option<u32> {
-        self.exps.iter().map(|&m| self.vars.layout.exp(m, var)).max()
+        self.exps
+            .iter()
+            .map(|&m| self.vars.layout.exp(m, var))
+            .max()
     }
 
     /// The variables both operands share; constants adopt the other side's ring.
@@ -265,7 +314,11 @@ impl<R: Ring> MPoly<R> {
                 coeffs.push(oc(&other.coeffs[j]));
                 j += 1;
             } else {
-                let c = if negate { self.coeffs[i].sub(&other.coeffs[j]) } else { self.coeffs[i].add(&other.coeffs[j]) };
+                let c = if negate {
+                    self.coeffs[i].sub(&other.coeffs[j])
+                } else {
+                    self.coeffs[i].add(&other.coeffs[j])
+                };
                 if !c.is_zero() {
                     exps.push(a);
                     coeffs.push(c);
@@ -288,7 +341,11 @@ impl<R: Ring> MPoly<R> {
         self.merge(other, true)
     }
     pub fn neg(&self) -> Self {
-        MPoly { vars: self.vars.clone(), exps: self.exps.clone(), coeffs: self.coeffs.iter().map(|c| c.neg()).collect() }
+        MPoly {
+            vars: self.vars.clone(),
+            exps: self.exps.clone(),
+            coeffs: self.coeffs.iter().map(|c| c.neg()).collect(),
+        }
     }
     /// Product; the kernel is the coefficient ring's [`Ring::poly_mul`].
     pub fn mul(&self, other: &Self) -> Self {
@@ -331,7 +388,10 @@ impl<R: Ring> MPoly<R> {
     }
     /// Applies `f` to every coefficient, keeping the variables.
     pub fn map_coeffs<S: Ring>(&self, f: impl Fn(&R) -> S) -> MPoly<S> {
-        MPoly::from_sorted(&self.vars, (self.exps.clone(), self.coeffs.iter().map(f).collect()))
+        MPoly::from_sorted(
+            &self.vars,
+            (self.exps.clone(), self.coeffs.iter().map(f).collect()),
+        )
     }
     /// Keeps the terms whose monomial passes `keep`.
     pub fn filter(&self, keep: impl Fn(&[u32]) -> bool) -> Self {
@@ -343,7 +403,11 @@ impl<R: Ring> MPoly<R> {
             .filter(|(&m, _)| keep(&l.unpack(m)))
             .map(|(&m, c)| (m, c.clone()))
             .unzip();
-        MPoly { vars: self.vars.clone(), exps, coeffs }
+        MPoly {
+            vars: self.vars.clone(),
+            exps,
+            coeffs,
+        }
     }
     /// The terms of total degree at most `d`.
     pub fn truncate(&self, d: u32) -> Self {
@@ -352,7 +416,13 @@ impl<R: Ring> MPoly<R> {
     /// The terms of weighted degree `sum w_i e_i` at most `d`.
     pub fn truncate_weighted(&self, w: &[u32], d: u64) -> Self {
         assert_eq!(w.len(), self.vars.len(), "one weight per variable");
-        self.filter(|e| e.iter().zip(w).map(|(&x, &wi)| x as u64 * wi as u64).sum::<u64>() <= d)
+        self.filter(|e| {
+            e.iter()
+                .zip(w)
+                .map(|(&x, &wi)| x as u64 * wi as u64)
+                .sum::<u64>()
+                <= d
+        })
     }
     /// The homogeneous part of total degree `d`.
     pub fn homogeneous_part(&self, d: u32) -> Self {
@@ -361,7 +431,13 @@ impl<R: Ring> MPoly<R> {
     /// The part of weighted degree exactly `d`.
     pub fn weighted_part(&self, w: &[u32], d: u64) -> Self {
         assert_eq!(w.len(), self.vars.len(), "one weight per variable");
-        self.filter(|e| e.iter().zip(w).map(|(&x, &wi)| x as u64 * wi as u64).sum::<u64>() == d)
+        self.filter(|e| {
+            e.iter()
+                .zip(w)
+                .map(|(&x, &wi)| x as u64 * wi as u64)
+                .sum::<u64>()
+                == d
+        })
     }
     /// Partial derivative with respect to variable `var`.
     pub fn derivative(&self, var: usize) -> Self {
@@ -385,10 +461,23 @@ impl<R: Ring> MPoly<R> {
         if point.len() != self.vars.len() {
             return Err(Error::Arity(point.len(), self.vars.len()));
         }
-        Ok(self.eval_with(point, |c| c.clone(), R::one(), |a, b| a.mul(b), |a, b| a.add(b)))
+        Ok(self.eval_with(
+            point,
+            |c| c.clone(),
+            R::one(),
+            |a, b| a.mul(b),
+            |a, b| a.add(b),
+        ))
     }
     /// Evaluation in any ring `S` that the coefficients map into (e.g. `f64`).
-    fn eval_with<S: Clone>(&self, point: &[S], embed: impl Fn(&R) -> S, one: S, mul: impl Fn(&S, &S) -> S, add: impl Fn(&S, &S) -> S) -> S {
+    fn eval_with<S: Clone>(
+        &self,
+        point: &[S],
+        embed: impl Fn(&R) -> S,
+        one: S,
+        mul: impl Fn(&S, &S) -> S,
+        add: impl Fn(&S, &S) -> S,
+    ) -> S {
         let l = &self.vars.layout;
         let n = self.vars.len();
         let maxd: Vec<u32> = (0..n).map(|i| self.degree_in(i).unwrap_or(0)).collect();
@@ -424,20 +513,44 @@ impl<R: Ring> MPoly<R> {
         if images.len() != self.vars.len() {
             return Err(Error::Arity(images.len(), self.vars.len()));
         }
-        let target = images.iter().find(|p| !p.is_constant()).map(|p| p.vars.clone()).unwrap_or_else(|| self.vars.clone());
+        let target = images
+            .iter()
+            .find(|p| !p.is_constant())
+            .map(|p| p.vars.clone())
+            .unwrap_or_else(|| self.vars.clone());
         let zero = MPoly::zero(&target);
         let one = MPoly::one(&target);
-        Ok(self.eval_with(images, |c| MPoly::constant(&target, c.clone()), one, |a, b| a.mul(b), |a, b| a.add(b)).add(&zero))
+        Ok(self
+            .eval_with(
+                images,
+                |c| MPoly::constant(&target, c.clone()),
+                one,
+                |a, b| a.mul(b),
+                |a, b| a.add(b),
+            )
+            .add(&zero))
     }
     /// Substitutes `p` for variable `var`, keeping the other variables.
     pub fn substitute(&self, var: usize, p: &MPoly<R>) -> Result<MPoly<R>, Error> {
-        let images: Vec<MPoly<R>> =
-            (0..self.vars.len()).map(|i| if i == var { p.clone() } else { MPoly::var(&self.vars, i) }).collect();
+        let images: Vec<MPoly<R>> = (0..self.vars.len())
+            .map(|i| {
+                if i == var {
+                    p.clone()
+                } else {
+                    MPoly::var(&self.vars, i)
+                }
+            })
+            .collect();
         self.compose(&images)
     }
     /// The same polynomial in a ring with more (or reordered) variables, matched by name.
     pub fn embed(&self, target: &Arc<Vars>) -> Result<MPoly<R>, Error> {
-        let map: Vec<usize> = self.vars.names.iter().map(|n| target.index(n)).collect::<Result<_, _>>()?;
+        let map: Vec<usize> = self
+            .vars
+            .names
+            .iter()
+            .map(|n| target.index(n))
+            .collect::<Result<_, _>>()?;
         let l = &self.vars.layout;
         let mut v = Vec::with_capacity(self.len());
         for (&m, c) in self.exps.iter().zip(&self.coeffs) {
@@ -478,7 +591,12 @@ impl<R: Field> MPoly<R> {
         let vars = self.common_vars(d);
         let l = &vars.layout;
         let (lm, lc_inv) = (d.exps[0], d.coeffs[0].inv()?);
-        let mut rem: std::collections::BTreeMap<u64, R> = self.exps.iter().copied().zip(self.coeffs.iter().cloned()).collect();
+        let mut rem: std::collections::BTreeMap<u64, R> = self
+            .exps
+            .iter()
+            .copied()
+            .zip(self.coeffs.iter().cloned())
+            .collect();
         let mut q: Vec<(u64, R)> = Vec::new();
         while let Some((m, c)) = rem.pop_last() {
             if !l.divides(lm, m) {

@@ -41,9 +41,9 @@ pub trait Show {
 }
 
 const GREEK: &[&str] = &[
-    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa", "lambda", "mu", "nu", "xi",
-    "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi", "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi",
-    "Pi", "Sigma", "Phi", "Psi", "Omega",
+    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
+    "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
+    "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Phi", "Psi", "Omega",
 ];
 
 /// LaTeX for a variable name: trailing digits become a subscript, Greek names a macro
@@ -72,7 +72,11 @@ fn monomial(names: &[String], e: &[u32], style: Style) -> String {
         if k == 0 {
             continue;
         }
-        let name = if style == Style::Latex { latex_name(n) } else { n.clone() };
+        let name = if style == Style::Latex {
+            latex_name(n)
+        } else {
+            n.clone()
+        };
         parts.push(match (k, style) {
             (1, _) => name,
             (_, Style::Latex) => format!("{name}^{{{k}}}"),
@@ -83,7 +87,7 @@ fn monomial(names: &[String], e: &[u32], style: Style) -> String {
 }
 
 /// Joins signed terms into a sum: `a - b + c`.
-pub(crate) fn join_terms(terms: impl IntoIterator<Item = (bool, String)>) -> String {
+pub fn join_terms(terms: impl IntoIterator<Item = (bool, String)>) -> String {
     let mut out = String::new();
     for (neg, t) in terms {
         if out.is_empty() {
@@ -102,8 +106,12 @@ pub(crate) fn join_terms(terms: impl IntoIterator<Item = (bool, String)>) -> Str
 }
 
 /// A coefficient times a monomial, its sign apart.
-pub(crate) fn term_body(c: &ShowParts, mono: &str, style: Style, alone: bool) -> String {
-    let body = if c.atom || (alone && mono.is_empty()) { c.body.clone() } else { format!("({})", c.body) };
+pub fn term_body(c: &ShowParts, mono: &str, style: Style, alone: bool) -> String {
+    let body = if c.atom || (alone && mono.is_empty()) {
+        c.body.clone()
+    } else {
+        format!("({})", c.body)
+    };
     if mono.is_empty() {
         body
     } else if c.body == "1" {
@@ -122,7 +130,10 @@ impl<R: Ring + Show> MPoly<R> {
         let names = self.vars().names().to_vec();
         join_terms(self.terms().map(|(e, c)| {
             let p = c.show_parts(style);
-            (p.negative, term_body(&p, &monomial(&names, &e, style), style, alone))
+            (
+                p.negative,
+                term_body(&p, &monomial(&names, &e, style), style, alone),
+            )
         }))
     }
     pub fn to_latex(&self) -> String {
@@ -136,7 +147,13 @@ impl<R: Ring + Show> MPoly<R> {
 
 impl<R: Ring + Show> Show for MPoly<R> {
     fn show_parts(&self, style: Style) -> ShowParts {
-        if self.len() == 1 && self.terms().next().map(|(e, _)| e.iter().all(|&k| k == 0)).unwrap_or(false) {
+        if self.len() == 1
+            && self
+                .terms()
+                .next()
+                .map(|(e, _)| e.iter().all(|&k| k == 0))
+                .unwrap_or(false)
+        {
             return self.coeffs()[0].show_parts(style);
         }
         if self.len() == 1 {
@@ -144,10 +161,18 @@ impl<R: Ring + Show> Show for MPoly<R> {
             let p = c.show_parts(style);
             if p.atom {
                 let body = term_body(&p, &monomial(self.vars().names(), &e, style), style, false);
-                return ShowParts { negative: p.negative, body, atom: true };
+                return ShowParts {
+                    negative: p.negative,
+                    body,
+                    atom: true,
+                };
             }
         }
-        ShowParts { negative: false, body: self.show_as(style), atom: self.len() <= 1 }
+        ShowParts {
+            negative: false,
+            body: self.show_as(style),
+            atom: self.len() <= 1,
+        }
     }
 }
 
@@ -158,13 +183,22 @@ impl<R: Ring + Show> fmt::Display for MPoly<R> {
 }
 
 /// `p/q` in text, `\frac{p}{q}` in LaTeX.
-pub(crate) fn show_fraction(neg: bool, num: String, den: Option<String>, style: Style) -> ShowParts {
+pub(crate) fn show_fraction(
+    neg: bool,
+    num: String,
+    den: Option<String>,
+    style: Style,
+) -> ShowParts {
     let body = match (den, style) {
         (None, _) => num,
         (Some(d), Style::Latex) => format!("\\frac{{{num}}}{{{d}}}"),
         (Some(d), _) => format!("{num}/{d}"),
     };
-    ShowParts { negative: neg, body, atom: true }
+    ShowParts {
+        negative: neg,
+        body,
+        atom: true,
+    }
 }
 
 impl Show for crate::Int {
@@ -176,13 +210,26 @@ impl Show for crate::Int {
 impl Show for crate::Rat {
     fn show_parts(&self, style: Style) -> ShowParts {
         let d = self.denom();
-        let den = if d.is_one() { None } else { Some(d.to_string()) };
-        show_fraction(self.is_negative(), self.numer().abs().to_string(), den, style)
+        let den = if d.is_one() {
+            None
+        } else {
+            Some(d.to_string())
+        };
+        show_fraction(
+            self.is_negative(),
+            self.numer().abs().to_string(),
+            den,
+            style,
+        )
     }
 }
 
 impl Show for f64 {
     fn show_parts(&self, _style: Style) -> ShowParts {
-        ShowParts { negative: self.is_sign_negative(), body: format!("{}", self.abs()), atom: true }
+        ShowParts {
+            negative: self.is_sign_negative(),
+            body: format!("{}", self.abs()),
+            atom: true,
+        }
     }
 }

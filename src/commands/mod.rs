@@ -1,0 +1,5 @@
+//! One module per subcommand.
+
+pub mod errata;
+pub mod normal_form;
+pub mod style;
