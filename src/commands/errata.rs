@@ -1,19 +1,77 @@
-//! `kamnf errata`: every disagreement between the engine and the printed paper.
+//! `kamnf errata`: every disagreement between the engine and the printed paper, each
+//! recomputed when the command runs.
 
 use crate::output::{json, Format};
 use crate::Outcome;
+use kamnf_birkhoff::paper::{normal_form_errata, Erratum};
 
 #[derive(clap::Args, Clone, Debug, Default)]
+#[command(after_help = "Examples:\n  kamnf errata\n  kamnf errata --format json")]
 pub struct Args {
+    /// text, latex or json (a list of {item, printed, computed, kind, explanation}).
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
 }
 
-pub fn run(_a: &Args) -> Result<Outcome, String> {
-    Err("errata: not built yet".into())
+/// All errata, in the paper's order.
+pub fn collect() -> Result<Vec<Erratum>, String> {
+    let nf = kamnf_birkhoff::symbolic(4).map_err(|e| e.to_string())?;
+    normal_form_errata(&nf).map_err(|e| e.to_string())
 }
 
-#[allow(dead_code)]
-fn unused(f: Format) -> String {
-    json(&format!("{f:?}"))
+pub fn run(a: &Args) -> Result<Outcome, String> {
+    let list = collect()?;
+    let text = match a.format {
+        Format::Json => json(&list),
+        Format::Text => text(&list),
+        Format::Latex => latex(&list),
+    };
+    Ok(Outcome { text, ok: true })
+}
+
+pub fn text(list: &[Erratum]) -> String {
+    let mut out = format!(
+        "{} disagreements between the printed paper and kamnf (each recomputed now)\n",
+        list.len()
+    );
+    for (i, e) in list.iter().enumerate() {
+        out.push_str(&format!(
+            "\n{}. {} [{}]\n   printed:  {}\n   computed: {}\n   {}\n",
+            i + 1,
+            e.item,
+            e.kind,
+            e.printed,
+            e.computed,
+            e.explanation
+        ));
+    }
+    out
+}
+
+fn tex_escape(s: &str) -> String {
+    s.replace('\\', "\\textbackslash{}")
+        .replace('_', "\\_")
+        .replace('^', "\\^{}")
+        .replace('&', "\\&")
+        .replace('%', "\\%")
+        .replace('#', "\\#")
+        .replace('{', "\\{")
+        .replace('}', "\\}")
+        .replace("\\textbackslash\\{\\}", "\\textbackslash{}")
+}
+
+pub fn latex(list: &[Erratum]) -> String {
+    let mut out = String::from("\\documentclass{article}\n\\usepackage[margin=2cm]{geometry}\n\\begin{document}\n\\section*{Errata}\n\\begin{enumerate}\n");
+    for e in list {
+        out.push_str(&format!(
+            "\\item \\textbf{{{}}} ({})\\\\\nPrinted: \\texttt{{\\detokenize{{{}}}}}\\\\\nComputed: \\texttt{{\\detokenize{{{}}}}}\\\\\n{}\n",
+            tex_escape(&e.item),
+            tex_escape(&e.kind),
+            e.printed,
+            e.computed,
+            tex_escape(&e.explanation)
+        ));
+    }
+    out.push_str("\\end{enumerate}\n\\end{document}\n");
+    out
 }

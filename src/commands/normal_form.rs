@@ -10,7 +10,9 @@ use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 
 #[derive(clap::Args, Clone, Debug)]
-#[command(after_help = "Examples:\n  kamnf normal-form\n  kamnf normal-form --order 8 --format latex\n  kamnf normal-form --at f1=3,f2=1,mu=1/2 --format json")]
+#[command(
+    after_help = "Examples:\n  kamnf normal-form\n  kamnf normal-form --order 8 --format latex\n  kamnf normal-form --at f1=3,f2=1,mu=1/2 --format json"
+)]
 pub struct Args {
     /// Normal form through H_{2N} (N >= 2).
     #[arg(long, default_value_t = 4)]
@@ -24,7 +26,11 @@ pub struct Args {
 
 impl Default for Args {
     fn default() -> Self {
-        Args { order: 4, at: None, format: Format::Text }
+        Args {
+            order: 4,
+            at: None,
+            format: Format::Text,
+        }
     }
 }
 
@@ -33,8 +39,15 @@ pub fn parse_point(s: &str) -> Result<[Rat; 3], String> {
     let names = ["f1", "f2", "mu"];
     let mut vals: [Option<Rat>; 3] = [None, None, None];
     for item in s.split(',') {
-        let (k, v) = item.split_once('=').ok_or_else(|| format!("--at: '{item}' is not name=value (expected f1=A,f2=B,mu=C)"))?;
-        let i = names.iter().position(|n| *n == k.trim()).ok_or_else(|| format!("--at: unknown parameter '{}' (expected f1, f2, mu)", k.trim()))?;
+        let (k, v) = item
+            .split_once('=')
+            .ok_or_else(|| format!("--at: '{item}' is not name=value (expected f1=A,f2=B,mu=C)"))?;
+        let i = names.iter().position(|n| *n == k.trim()).ok_or_else(|| {
+            format!(
+                "--at: unknown parameter '{}' (expected f1, f2, mu)",
+                k.trim()
+            )
+        })?;
         if vals[i].is_some() {
             return Err(format!("--at: {} given twice", names[i]));
         }
@@ -49,10 +62,15 @@ pub fn parse_point(s: &str) -> Result<[Rat; 3], String> {
 
 fn check_order(n: u32) -> Result<(), String> {
     if n < 2 {
-        return Err(format!("--order {n}: the first nonlinear term is H4, so the order must be at least 2"));
+        return Err(format!(
+            "--order {n}: the first nonlinear term is H4, so the order must be at least 2"
+        ));
     }
     if n > MAX_ORDER {
-        return Err(format!("--order {n}: at most {MAX_ORDER} (H{}) is supported", 2 * MAX_ORDER));
+        return Err(format!(
+            "--order {n}: at most {MAX_ORDER} (H{}) is supported",
+            2 * MAX_ORDER
+        ));
     }
     Ok(())
 }
@@ -86,7 +104,14 @@ impl<S: Show + Ring> Serialize for HMap<'_, S> {
         }
         let mut m = s.serialize_map(Some(self.0.order as usize))?;
         for (k, p) in self.0.h.iter().enumerate().skip(1) {
-            let terms: Vec<Term> = p.terms().map(|(e, c)| Term { w1: e[0], w2: e[1], coeff: c.show(Style::Cas) }).collect();
+            let terms: Vec<Term> = p
+                .terms()
+                .map(|(e, c)| Term {
+                    w1: e[0],
+                    w2: e[1],
+                    coeff: c.show(Style::Cas),
+                })
+                .collect();
             m.serialize_entry(&(2 * k).to_string(), &terms)?;
         }
         m.end()
@@ -113,11 +138,19 @@ struct Point {
 }
 
 /// The normal form in the requested format.
-pub fn render<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>, format: Format) -> String {
+pub fn render<S: Show + Ring>(
+    nf: &NormalForm<S>,
+    at: Option<&Params<Rat>>,
+    format: Format,
+) -> String {
     match format {
         Format::Json => json(&Json {
             order: nf.order,
-            parameters: at.map(|p| Point { f1: p.f1.to_string(), f2: p.f2.to_string(), mu: p.mu.to_string() }),
+            parameters: at.map(|p| Point {
+                f1: p.f1.to_string(),
+                f2: p.f2.to_string(),
+                mu: p.mu.to_string(),
+            }),
             omega1: nf.omega1.show(Style::Cas),
             omega2: nf.omega2.show(Style::Cas),
             convention: CONVENTION,
@@ -129,9 +162,16 @@ pub fn render<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>, form
                 None => "symbolic in f1, f2, mu".to_string(),
                 Some(p) => format!("at f1 = {}, f2 = {}, mu = {}", p.f1, p.f2, p.mu),
             };
-            out.push_str(&format!("Normal form of eq. (HamToBeNormaled) through H{} ({what})\n", 2 * nf.order));
+            out.push_str(&format!(
+                "Normal form of eq. (HamToBeNormaled) through H{} ({what})\n",
+                2 * nf.order
+            ));
             out.push_str(&format!("Convention: {CONVENTION}\n"));
-            out.push_str(&format!("omega1 = {}\nomega2 = {}\n", nf.omega1.show(Style::Text), nf.omega2.show(Style::Text)));
+            out.push_str(&format!(
+                "omega1 = {}\nomega2 = {}\n",
+                nf.omega1.show(Style::Text),
+                nf.omega2.show(Style::Text)
+            ));
             for k in 1..=nf.order as usize {
                 out.push_str(&format!("H{} = {}\n", 2 * k, nf.h[k].show_as(Style::Text)));
             }
@@ -145,11 +185,20 @@ pub fn render<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>, form
 fn latex_doc<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>) -> String {
     let mut body = String::new();
     for k in 1..=nf.order as usize {
-        body.push_str(&format!("\\begin{{align*}}\nH_{{{}}} = {}\n\\end{{align*}}\n", 2 * k, latex_part(&nf.h[k])));
+        body.push_str(&format!(
+            "\\begin{{align*}}\nH_{{{}}} = {}\n\\end{{align*}}\n",
+            2 * k,
+            latex_part(&nf.h[k])
+        ));
     }
     let what = match at {
         None => "symbolic in $f_1, f_2, \\mu$".to_string(),
-        Some(p) => format!("at $f_1 = {}$, $f_2 = {}$, $\\mu = {}$", p.f1.show(Style::Latex), p.f2.show(Style::Latex), p.mu.show(Style::Latex)),
+        Some(p) => format!(
+            "at $f_1 = {}$, $f_2 = {}$, $\\mu = {}$",
+            p.f1.show(Style::Latex),
+            p.f2.show(Style::Latex),
+            p.mu.show(Style::Latex)
+        ),
     };
     format!(
         "\\documentclass{{article}}\n\\usepackage{{amsmath}}\n\\allowdisplaybreaks\n\\begin{{document}}\n\
@@ -180,9 +229,18 @@ fn latex_part<S: Show + Ring>(p: &MPoly<S>) -> String {
             1 => n.to_string(),
             _ => format!("{n}^{{{k}}}"),
         };
-        let m = [pw(&mono, e[0]), pw(&mono2, e[1])].iter().filter(|s| !s.is_empty()).cloned().collect::<Vec<_>>().join(" ");
+        let m = [pw(&mono, e[0]), pw(&mono2, e[1])]
+            .iter()
+            .filter(|s| !s.is_empty())
+            .cloned()
+            .collect::<Vec<_>>()
+            .join(" ");
         let body = collected(&inner, Style::Latex);
         terms.push(format!("\\bigl({body}\\bigr) {m}"));
     }
-    format!("{} \\Bigl(&{}\\Bigr)", common.show(Style::Latex), terms.join("\\\\\n&\\quad + "))
+    format!(
+        "{} \\Bigl(&{}\\Bigr)",
+        common.show(Style::Latex),
+        terms.join("\\\\\n&\\quad + ")
+    )
 }

@@ -10,7 +10,11 @@ pub fn common_factor(coeffs: &[Param]) -> Param {
     let Some(space) = coeffs.iter().find_map(|c| c.space().cloned()) else {
         return Param::one();
     };
-    let fs: Vec<_> = coeffs.iter().filter(|c| !c.is_zero()).map(|c| c.factored()).collect();
+    let fs: Vec<_> = coeffs
+        .iter()
+        .filter(|c| !c.is_zero())
+        .map(|c| c.factored())
+        .collect();
     if fs.is_empty() {
         return Param::one();
     }
@@ -24,8 +28,16 @@ pub fn common_factor(coeffs: &[Param]) -> Param {
     }
     let mut common = Param::from_rat(content);
     for j in 0..k {
-        let up = fs.iter().map(|f| f.up.get(j).copied().unwrap_or(0)).min().unwrap_or(0);
-        let down = fs.iter().map(|f| f.down.get(j).copied().unwrap_or(0)).max().unwrap_or(0);
+        let up = fs
+            .iter()
+            .map(|f| f.up.get(j).copied().unwrap_or(0))
+            .min()
+            .unwrap_or(0);
+        let down = fs
+            .iter()
+            .map(|f| f.down.get(j).copied().unwrap_or(0))
+            .max()
+            .unwrap_or(0);
         common = common.mul(&space.factor(j).pow(up)).div_factor(j, down);
     }
     common
@@ -91,4 +103,3 @@ fn lower(p: &MPoly<Rat>, var: usize, j: u32) -> MPoly<Rat> {
     )
     .expect("same ring")
 }
-

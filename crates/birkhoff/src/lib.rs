@@ -24,6 +24,7 @@ pub mod invariants;
 pub mod lie_series;
 pub mod linear;
 pub mod normal_form;
+pub mod paper;
 pub mod scalar;
 
 pub use normal_form::{normal_form, symbolic, NormalForm};

@@ -23,6 +23,7 @@ pub mod gauss;
 pub mod int;
 pub mod mpoly;
 pub mod param;
+pub mod parse;
 pub mod rat;
 pub mod ring;
 pub mod series;
