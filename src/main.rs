@@ -27,6 +27,8 @@ enum Command {
     NormalForm(commands::normal_form::Args),
     /// Every disagreement between the engine and the printed paper.
     Errata(commands::errata::Args),
+    /// Twist determinants D4..D2N and the certified twist proof (step 4 of Th:KAMUWV).
+    Twist(commands::twist::Args),
 }
 
 /// What a subcommand returns: the text to print, and whether every check held.
@@ -57,6 +59,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::NormalForm(a)) => commands::normal_form::run(&a),
         Some(Command::Errata(a)) => commands::errata::run(&a),
+        Some(Command::Twist(a)) => commands::twist::run(&a),
         None => commands::normal_form::run(&commands::normal_form::Args::default()),
     };
     match result {

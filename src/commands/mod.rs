@@ -3,3 +3,4 @@
 pub mod errata;
 pub mod normal_form;
 pub mod style;
+pub mod twist;

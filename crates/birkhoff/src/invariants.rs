@@ -143,6 +143,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::needless_range_loop)] // (i, j) index a matrix
     fn matrix_agrees_with_brackets_in_qp() {
         let m = bracket_matrix::<Rat>();
         for i in 0..4 {

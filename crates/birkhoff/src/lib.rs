@@ -18,6 +18,7 @@
 //! ```
 
 pub mod complex_birkhoff;
+pub mod consolidate;
 pub mod hamiltonian;
 pub mod homological;
 pub mod invariants;

@@ -10,9 +10,16 @@ use crate::invariants::{bracket, reduce};
 use crate::scalar::Scalar;
 use kamnf_poly::{Error, MPoly, Rat, Ring};
 
+/// Weights giving the degree in the invariants w1, w2, v3, v4 (the first four variables);
+/// further variables, if any, are parameters of weight 0.
+pub fn w_weights(nvars: usize) -> Vec<u32> {
+    (0..nvars).map(|i| u32::from(i < 4)).collect()
+}
+
 /// Homogeneous parts `parts[d]` (degree d in w) of a polynomial in the invariants.
 pub fn split<S: Scalar>(h: &MPoly<S>, n: u32) -> Vec<MPoly<S>> {
-    (0..=n).map(|d| h.homogeneous_part(d)).collect()
+    let w = w_weights(h.vars().len());
+    (0..=n).map(|d| h.weighted_part(&w, d as u64)).collect()
 }
 
 /// The result of [`normalize`].

@@ -83,6 +83,7 @@ mod tests {
     use kamnf_poly::Ring;
 
     #[test]
+    #[allow(clippy::needless_range_loop)] // (i, j) index a matrix
     fn symplectic_multiplier_is_4_f1_minus_f2_f1_plus_f2() {
         let p = Params::symbolic();
         let g = symplectic_gram(&p);

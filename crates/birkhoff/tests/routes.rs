@@ -23,8 +23,8 @@ fn invariant_route_equals_complex_birkhoff_route_at_rational_points() {
         for n in 2..=4 {
             let a = normal_form(&p, n).unwrap();
             let b = second_route(&p, n).unwrap();
-            for k in 1..=n as usize {
-                assert_eq!(a.h[k], b[k], "H{} at {:?}, order {n}", 2 * k, pt);
+            for (k, (x, y)) in a.h.iter().zip(&b).enumerate().skip(1) {
+                assert_eq!(x, y, "H{} at {:?}, order {n}", 2 * k, pt);
             }
         }
     }
@@ -57,5 +57,14 @@ fn floating_point_routes_agree_with_the_exact_one() {
                 2 * k
             );
         }
+    }
+}
+
+#[test]
+fn consolidated_route_equals_the_direct_symbolic_route() {
+    for n in 2..=5 {
+        let direct = symbolic(n).unwrap();
+        let fast = kamnf_birkhoff::consolidate::symbolic_fast(n).unwrap();
+        assert_eq!(direct.h, fast.h, "order {n}");
     }
 }

@@ -90,7 +90,10 @@ impl Ring for C64 {
         C64::new(self.re - r.re, self.im - r.im)
     }
     fn mul(&self, r: &Self) -> Self {
-        C64::new(self.re * r.re - self.im * r.im, self.re * r.im + self.im * r.re)
+        C64::new(
+            self.re * r.re - self.im * r.im,
+            self.re * r.im + self.im * r.re,
+        )
     }
     fn neg(&self) -> Self {
         C64::new(-self.re, -self.im)
@@ -116,11 +119,19 @@ impl Show for C64 {
         }
         if self.re == 0.0 {
             let sep = if style == Style::Latex { " " } else { "*" };
-            return ShowParts { negative: self.im < 0.0, body: format!("{}{sep}{i}", self.im.abs()), atom: true };
+            return ShowParts {
+                negative: self.im < 0.0,
+                body: format!("{}{sep}{i}", self.im.abs()),
+                atom: true,
+            };
         }
         let sign = if self.im < 0.0 { "-" } else { "+" };
         let sep = if style == Style::Latex { " " } else { "*" };
-        ShowParts { negative: false, body: format!("{} {sign} {}{sep}{i}", self.re, self.im.abs()), atom: false }
+        ShowParts {
+            negative: false,
+            body: format!("{} {sign} {}{sep}{i}", self.re, self.im.abs()),
+            atom: false,
+        }
     }
 }
 

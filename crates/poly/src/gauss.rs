@@ -3,8 +3,8 @@
 use crate::mpoly::{Show, ShowParts, Style};
 use crate::rat::Rat;
 use crate::ring::{Field, Ring};
-use crate::C64;
 use crate::ToF64;
+use crate::C64;
 use std::fmt;
 
 /// `re + im * i` with rational parts.
@@ -66,7 +66,10 @@ impl Ring for Gauss {
         if self.im.is_zero() && r.im.is_zero() {
             return Gauss::from_rat(self.re.mul(&r.re));
         }
-        Gauss::new(self.re.mul(&r.re).sub(&self.im.mul(&r.im)), self.re.mul(&r.im).add(&self.im.mul(&r.re)))
+        Gauss::new(
+            self.re.mul(&r.re).sub(&self.im.mul(&r.im)),
+            self.re.mul(&r.im).add(&self.im.mul(&r.re)),
+        )
     }
     fn neg(&self) -> Self {
         Gauss::new(self.re.neg(), self.im.neg())
@@ -84,17 +87,36 @@ impl Show for Gauss {
     fn show_parts(&self, style: Style) -> ShowParts {
         let i = if style == Style::Cas { "I" } else { "i" };
         let sep = if style == Style::Latex { " " } else { "*" };
-        let imag = |p: ShowParts| if p.body == "1" { i.to_string() } else { format!("{}{sep}{i}", p.body) };
+        let imag = |p: ShowParts| {
+            if p.body == "1" {
+                i.to_string()
+            } else {
+                format!("{}{sep}{i}", p.body)
+            }
+        };
         if self.im.is_zero() {
             return self.re.show_parts(style);
         }
         let ip = self.im.show_parts(style);
         if self.re.is_zero() {
-            return ShowParts { negative: ip.negative, body: imag(ip), atom: true };
+            return ShowParts {
+                negative: ip.negative,
+                body: imag(ip),
+                atom: true,
+            };
         }
         let neg = ip.negative;
-        let body = format!("{} {} {}", self.re.show(style), if neg { "-" } else { "+" }, imag(ip));
-        ShowParts { negative: false, body, atom: false }
+        let body = format!(
+            "{} {} {}",
+            self.re.show(style),
+            if neg { "-" } else { "+" },
+            imag(ip)
+        );
+        ShowParts {
+            negative: false,
+            body,
+            atom: false,
+        }
     }
 }
 

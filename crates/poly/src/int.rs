@@ -81,7 +81,9 @@ impl Int {
     pub fn gcd(&self, other: &Int) -> Int {
         match (self, other) {
             (Int::Small(a), Int::Small(b)) => {
-                let g = (*a as i128).unsigned_abs().gcd(&(*b as i128).unsigned_abs());
+                let g = (*a as i128)
+                    .unsigned_abs()
+                    .gcd(&(*b as i128).unsigned_abs());
                 Int::from_i128(g as i128)
             }
             _ => Int::from_big(self.to_big().gcd(&other.to_big())),
@@ -113,7 +115,10 @@ impl Int {
     /// Quotient of an exact division. Panics if `d` is zero (an internal invariant).
     pub fn div_exact(&self, d: &Int) -> Int {
         let (q, r) = self.div_rem(d).expect("Int::div_exact by zero");
-        debug_assert!(r.is_zero(), "Int::div_exact: {self} is not divisible by {d}");
+        debug_assert!(
+            r.is_zero(),
+            "Int::div_exact: {self} is not divisible by {d}"
+        );
         q
     }
     /// Number of bits of the absolute value.

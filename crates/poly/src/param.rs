@@ -23,13 +23,18 @@ pub struct ParamSpace {
 impl ParamSpace {
     /// Parameters with the given names and designated factors (polynomials in them, each of
     /// positive degree and primitive, so that a factored display is unique).
-    pub fn new<S: AsRef<str>>(params: &[S], factors: Vec<MPoly<Rat>>) -> Result<Arc<ParamSpace>, Error> {
+    pub fn new<S: AsRef<str>>(
+        params: &[S],
+        factors: Vec<MPoly<Rat>>,
+    ) -> Result<Arc<ParamSpace>, Error> {
         let vars = Vars::new(params)?;
         let mut fs = Vec::new();
         for f in factors {
             let f = f.embed(&vars)?;
             if f.degree().unwrap_or(0) == 0 {
-                return Err(Error::NotDesignated(format!("the constant {f} (a designated factor must have positive degree)")));
+                return Err(Error::NotDesignated(format!(
+                    "the constant {f} (a designated factor must have positive degree)"
+                )));
             }
             fs.push(f.primitive().1);
         }
@@ -79,19 +84,28 @@ impl PartialEq for Param {
     fn eq(&self, other: &Self) -> bool {
         // canonical forms: compare numerators and denominators, padding absent exponents
         let n = self.den.len().max(other.den.len());
-        (0..n).all(|k| self.den.get(k).unwrap_or(&0) == other.den.get(k).unwrap_or(&0)) && self.num == other.num
+        (0..n).all(|k| self.den.get(k).unwrap_or(&0) == other.den.get(k).unwrap_or(&0))
+            && self.num == other.num
     }
 }
 
 impl Param {
     /// A rational constant.
     pub fn from_rat(c: Rat) -> Param {
-        Param { space: None, num: MPoly::constant(&Vars::none(), c), den: Vec::new() }
+        Param {
+            space: None,
+            num: MPoly::constant(&Vars::none(), c),
+            den: Vec::new(),
+        }
     }
     /// A polynomial in the parameters, no denominator.
     pub fn from_poly(space: &Arc<ParamSpace>, p: MPoly<Rat>) -> Param {
         let p = p.add(&MPoly::zero(&space.vars));
-        Param { space: Some(space.clone()), den: vec![0; space.factors.len()], num: p }
+        Param {
+            space: Some(space.clone()),
+            den: vec![0; space.factors.len()],
+            num: p,
+        }
     }
     pub fn space(&self) -> Option<&Arc<ParamSpace>> {
         self.space.as_ref()
@@ -116,7 +130,10 @@ impl Param {
     fn join_space(&self, other: &Param) -> Option<Arc<ParamSpace>> {
         match (&self.space, &other.space) {
             (Some(a), Some(b)) => {
-                assert!(Arc::ptr_eq(a, b) || a == b, "coefficients from different parameter spaces");
+                assert!(
+                    Arc::ptr_eq(a, b) || a == b,
+                    "coefficients from different parameter spaces"
+                );
                 Some(a.clone())
             }
             (Some(a), None) | (None, Some(a)) => Some(a.clone()),
@@ -150,7 +167,10 @@ impl Param {
     }
     /// `self / factor_k^e`.
     pub fn div_factor(&self, k: usize, e: u32) -> Param {
-        let space = self.space.clone().expect("div_factor needs a parameter space");
+        let space = self
+            .space
+            .clone()
+            .expect("div_factor needs a parameter space");
         assert!(k < space.factors.len(), "no designated factor {k}");
         let (num, mut den) = self.lift(&space);
         den[k] += e;
@@ -164,7 +184,11 @@ impl Param {
             return Err(Error::DivisionByZero("a zero coefficient".into()));
         }
         let Some(space) = space else {
-            let q = self.num.constant_term().div(&d.num.constant_term()).expect("non-zero");
+            let q = self
+                .num
+                .constant_term()
+                .div(&d.num.constant_term())
+                .expect("non-zero");
             return Ok(Param::from_rat(q));
         };
         let (mut dn, dd) = d.lift(&space);
@@ -244,7 +268,12 @@ impl Param {
             }
         }
         let (c2, rest) = rest.primitive();
-        Factored { content: c.mul(&c2), up, rest, down: self.den.clone() }
+        Factored {
+            content: c.mul(&c2),
+            up,
+            rest,
+            down: self.den.clone(),
+        }
     }
 }
 
@@ -270,7 +299,11 @@ impl Show for Param {
             return self.num.constant_term().show_parts(style);
         };
         if self.num.is_zero() {
-            return ShowParts { negative: false, body: "0".into(), atom: true };
+            return ShowParts {
+                negative: false,
+                body: "0".into(),
+                atom: true,
+            };
         }
         let f = self.factored();
         let names = |k: usize| space.factors[k].show_as(style);
@@ -286,7 +319,11 @@ impl Show for Param {
             }
         }
         if !f.rest.is_constant() {
-            factors.push(if f.rest.len() == 1 { f.rest.show_as(style) } else { format!("({})", f.rest.show_as(style)) });
+            factors.push(if f.rest.len() == 1 {
+                f.rest.show_as(style)
+            } else {
+                format!("({})", f.rest.show_as(style))
+            });
         }
         for (k, &e) in f.down.iter().enumerate() {
             if e > 0 {
@@ -307,7 +344,11 @@ impl Show for Param {
         // A product with no denominator can stand as a factor; a quotient gets parentheses in
         // text so that `(a/b)*w1` is not misread.
         let atom = dens.is_empty() || style == Style::Latex;
-        ShowParts { negative: f.content.is_negative(), body, atom }
+        ShowParts {
+            negative: f.content.is_negative(),
+            body,
+            atom,
+        }
     }
 }
 
@@ -369,11 +410,26 @@ impl Ring for Param {
         if cancel {
             Param::reduce(Some(space), num, den)
         } else {
-            Param { space: Some(space), num, den }
+            Param {
+                space: Some(space),
+                num,
+                den,
+            }
         }
     }
     fn neg(&self) -> Self {
-        Param { space: self.space.clone(), num: self.num.neg(), den: self.den.clone() }
+        Param {
+            space: self.space.clone(),
+            num: self.num.neg(),
+            den: self.den.clone(),
+        }
+    }
+    fn poly_mul(
+        a: crate::mpoly::TermsRef<'_, Self>,
+        b: crate::mpoly::TermsRef<'_, Self>,
+        layout: &crate::mpoly::Layout,
+    ) -> crate::mpoly::Terms<Self> {
+        crate::mpoly::kernel::mul_param(a, b, layout)
     }
 }
 
@@ -402,12 +458,19 @@ mod tests {
     #[test]
     fn division_only_by_designated_products() {
         let s = s();
-        let (f1, f2, mu) = (s.param("f1").unwrap(), s.param("f2").unwrap(), s.param("mu").unwrap());
+        let (f1, f2, mu) = (
+            s.param("f1").unwrap(),
+            s.param("f2").unwrap(),
+            s.param("mu").unwrap(),
+        );
         let d = f1.add(&f2).mul(&f1.sub(&f2)).mul(&Param::from_i64(-3));
         let q = mu.div(&d).unwrap();
         assert_eq!(q.mul(&d), mu);
         assert!(matches!(mu.div(&f1), Err(Error::NotDesignated(_))));
-        assert!(matches!(mu.div(&Param::zero()), Err(Error::DivisionByZero(_))));
+        assert!(matches!(
+            mu.div(&Param::zero()),
+            Err(Error::DivisionByZero(_))
+        ));
     }
 
     #[test]
@@ -417,20 +480,44 @@ mod tests {
         let x = f1.div_factor(1, 2);
         let v = x.eval(&[Rat::from(3), Rat::from(1), Rat::from(0)]).unwrap();
         assert_eq!(v, "3/4".parse().unwrap());
-        assert!(matches!(x.eval(&[Rat::from(1), Rat::from(1), Rat::from(0)]), Err(Error::DivisionByZero(_))));
+        assert!(matches!(
+            x.eval(&[Rat::from(1), Rat::from(1), Rat::from(0)]),
+            Err(Error::DivisionByZero(_))
+        ));
         assert!((x.eval_f64(&[3.0, 1.0, 0.0]).unwrap() - 0.75).abs() < 1e-15);
     }
 
     #[test]
     fn factored_display_in_the_papers_style() {
         let s = s();
-        let (f1, f2, mu) = (s.param("f1").unwrap(), s.param("f2").unwrap(), s.param("mu").unwrap());
-        let p = s.factor(0).pow(5).mul(&s.factor(1).pow(2)).mul(&Param::from_i64(128)).mul(&mu.sub(&f1.mul(&f2)));
+        let (f1, f2, mu) = (
+            s.param("f1").unwrap(),
+            s.param("f2").unwrap(),
+            s.param("mu").unwrap(),
+        );
+        let p = s
+            .factor(0)
+            .pow(5)
+            .mul(&s.factor(1).pow(2))
+            .mul(&Param::from_i64(128))
+            .mul(&mu.sub(&f1.mul(&f2)));
         // mu - f1*f2 = -(f1*f2 - mu): the primitive part leads with a positive coefficient
-        assert_eq!(p.show(Style::Text), "-128*(f1 + f2)^5*(f1 - f2)^2*(f1*f2 - mu)");
+        assert_eq!(
+            p.show(Style::Text),
+            "-128*(f1 + f2)^5*(f1 - f2)^2*(f1*f2 - mu)"
+        );
         let q = p.neg().div_factor(1, 4);
-        assert_eq!(q.show(Style::Text), "128*(f1 + f2)^5*(f1*f2 - mu)/(f1 - f2)^2");
-        assert_eq!(q.show(Style::Latex), "\\frac{128 (f_{1} + f_{2})^{5} (f_{1} f_{2} - \\mu)}{(f_{1} - f_{2})^{2}}");
-        assert_eq!(Param::from_rat("-3/4".parse().unwrap()).show(Style::Text), "-3/4");
+        assert_eq!(
+            q.show(Style::Text),
+            "128*(f1 + f2)^5*(f1*f2 - mu)/(f1 - f2)^2"
+        );
+        assert_eq!(
+            q.show(Style::Latex),
+            "\\frac{128 (f_{1} + f_{2})^{5} (f_{1} f_{2} - \\mu)}{(f_{1} - f_{2})^{2}}"
+        );
+        assert_eq!(
+            Param::from_rat("-3/4".parse().unwrap()).show(Style::Text),
+            "-3/4"
+        );
     }
 }

@@ -51,7 +51,11 @@ pub trait Ring: Clone + PartialEq + Debug + Send + Sync + 'static {
         acc
     }
     /// Product of two sorted term lists (see [`crate::mpoly::kernel`]).
-    fn poly_mul(a: crate::mpoly::TermsRef<'_, Self>, b: crate::mpoly::TermsRef<'_, Self>, layout: &crate::mpoly::Layout) -> crate::mpoly::Terms<Self> {
+    fn poly_mul(
+        a: crate::mpoly::TermsRef<'_, Self>,
+        b: crate::mpoly::TermsRef<'_, Self>,
+        layout: &crate::mpoly::Layout,
+    ) -> crate::mpoly::Terms<Self> {
         crate::mpoly::kernel::mul_generic(a, b, layout)
     }
 }

@@ -30,7 +30,9 @@ impl<R: Ring> Series<R> {
         Series { c }
     }
     pub fn zero(order: usize) -> Self {
-        Series { c: vec![R::zero(); order] }
+        Series {
+            c: vec![R::zero(); order],
+        }
     }
     pub fn one(order: usize) -> Self {
         let mut c = vec![R::zero(); order];
@@ -56,7 +58,9 @@ impl<R: Ring> Series<R> {
     }
     fn zip(&self, o: &Self, f: impl Fn(&R, &R) -> R) -> Self {
         let n = self.order().min(o.order());
-        Series { c: (0..n).map(|k| f(&self.c[k], &o.c[k])).collect() }
+        Series {
+            c: (0..n).map(|k| f(&self.c[k], &o.c[k])).collect(),
+        }
     }
     pub fn add(&self, o: &Self) -> Self {
         self.zip(o, |a, b| a.add(b))
@@ -65,10 +69,14 @@ impl<R: Ring> Series<R> {
         self.zip(o, |a, b| a.sub(b))
     }
     pub fn neg(&self) -> Self {
-        Series { c: self.c.iter().map(|a| a.neg()).collect() }
+        Series {
+            c: self.c.iter().map(|a| a.neg()).collect(),
+        }
     }
     pub fn scale(&self, k: &R) -> Self {
-        Series { c: self.c.iter().map(|a| a.mul(k)).collect() }
+        Series {
+            c: self.c.iter().map(|a| a.mul(k)).collect(),
+        }
     }
     /// Truncated product; the order is the smaller of the two.
     pub fn mul(&self, o: &Self) -> Self {
@@ -102,7 +110,9 @@ impl<R: Ring> Series<R> {
     /// truncated series); Horner's rule.
     pub fn compose(&self, inner: &Self) -> Result<Self, Error> {
         if inner.c.first().is_some_and(|c| !c.is_zero()) {
-            return Err(Error::Parse("compose: the inner series must have no constant term".into()));
+            return Err(Error::Parse(
+                "compose: the inner series must have no constant term".into(),
+            ));
         }
         let n = self.order().min(inner.order());
         let mut acc = Series::zero(n);
@@ -116,12 +126,17 @@ impl<R: Ring> Series<R> {
     /// degree at most `max_degree`: `sum_k c_k p^k`, by Horner's rule with truncation.
     pub fn substitute(&self, p: &MPoly<R>, max_degree: u32) -> Result<MPoly<R>, Error> {
         if !p.constant_term().is_zero() {
-            return Err(Error::Parse("substitute: the polynomial must have no constant term".into()));
+            return Err(Error::Parse(
+                "substitute: the polynomial must have no constant term".into(),
+            ));
         }
         let vars = p.vars().clone();
         let mut acc = MPoly::zero(&vars);
         for a in self.c.iter().rev() {
-            acc = acc.mul(p).truncate(max_degree).add(&MPoly::constant(&vars, a.clone()));
+            acc = acc
+                .mul(p)
+                .truncate(max_degree)
+                .add(&MPoly::constant(&vars, a.clone()));
         }
         Ok(acc)
     }
@@ -134,7 +149,9 @@ impl<R: Field> Series<R> {
         if n == 0 {
             return Ok(self.clone());
         }
-        let c0 = self.c[0].inv().ok_or_else(|| Error::DivisionByZero("series with zero constant term".into()))?;
+        let c0 = self.c[0]
+            .inv()
+            .ok_or_else(|| Error::DivisionByZero("series with zero constant term".into()))?;
         let mut g: Vec<R> = vec![c0.clone()];
         for k in 1..n {
             let mut s = R::zero();
@@ -153,9 +170,13 @@ impl<R: Field> Series<R> {
             return Ok(self.clone());
         }
         if !self.c[0].is_one() {
-            return Err(Error::Parse("sqrt: the series must have constant term 1".into()));
+            return Err(Error::Parse(
+                "sqrt: the series must have constant term 1".into(),
+            ));
         }
-        let half = R::from_i64(2).inv().ok_or_else(|| Error::DivisionByZero("2 in this field".into()))?;
+        let half = R::from_i64(2)
+            .inv()
+            .ok_or_else(|| Error::DivisionByZero("2 in this field".into()))?;
         let mut g: Vec<R> = vec![R::one()];
         for k in 1..n {
             let mut s = self.c[k].clone();
@@ -186,7 +207,10 @@ mod tests {
         let mut b = Rat::one();
         for k in 0..12 {
             assert_eq!(s.coeffs()[k], b);
-            b = b.mul(&r("1/2").sub(&Rat::from(k as i64))).mul(&Rat::from(-1)).mul(&Rat::from(k as i64 + 1).inv().unwrap());
+            b = b
+                .mul(&r("1/2").sub(&Rat::from(k as i64)))
+                .mul(&Rat::from(-1))
+                .mul(&Rat::from(k as i64 + 1).inv().unwrap());
         }
     }
 
@@ -205,7 +229,12 @@ mod tests {
         // (1/(1+y)) o (t + t^2) against 1/(1 + t + t^2) computed directly
         let t = Series::<Rat>::var(10);
         let inner = t.add(&t.mul(&t));
-        let lhs = Series::one(10).add(&Series::var(10)).inv().unwrap().compose(&inner).unwrap();
+        let lhs = Series::one(10)
+            .add(&Series::var(10))
+            .inv()
+            .unwrap()
+            .compose(&inner)
+            .unwrap();
         let rhs = Series::one(10).add(&inner).inv().unwrap();
         assert_eq!(lhs, rhs);
         assert!(lhs.compose(&Series::one(10)).is_err());

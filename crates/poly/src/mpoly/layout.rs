@@ -24,7 +24,11 @@ impl Layout {
         if nvars > MAX_VARS {
             return Err(Error::TooManyVariables(nvars));
         }
-        let bits = if nvars == 0 { 32 } else { (64 / nvars as u32).min(32) };
+        let bits = if nvars == 0 {
+            32
+        } else {
+            (64 / nvars as u32).min(32)
+        };
         let mut guard = 0u64;
         for i in 0..nvars {
             guard |= 1u64 << (i as u32 * bits + bits - 1);
@@ -84,7 +88,12 @@ impl Layout {
     /// Product of two monomials; panics on overflow (an exponent past [`Layout::max_exp`]).
     #[inline]
     pub fn mul_unchecked(&self, a: u64, b: u64) -> u64 {
-        self.mul(a, b).unwrap_or_else(|| panic!("exponent overflow: the largest exponent here is {}", self.max_exp()))
+        self.mul(a, b).unwrap_or_else(|| {
+            panic!(
+                "exponent overflow: the largest exponent here is {}",
+                self.max_exp()
+            )
+        })
     }
     /// Whether `b` divides `a`, i.e. every exponent of `b` is at most that of `a`.
     pub fn divides(&self, b: u64, a: u64) -> bool {
@@ -101,7 +110,9 @@ impl Layout {
     }
     /// Weighted degree `sum w_i e_i`.
     pub fn weighted_degree(&self, m: u64, w: &[u32]) -> u64 {
-        (0..self.nvars).map(|i| w[i] as u64 * self.exp(m, i) as u64).sum()
+        (0..self.nvars)
+            .map(|i| w[i] as u64 * self.exp(m, i) as u64)
+            .sum()
     }
 }
 
@@ -137,6 +148,9 @@ mod tests {
         assert!(l.divides(l.pack(&[1, 1, 0, 3]).unwrap(), a));
         assert!(!l.divides(l.pack(&[0, 2, 0, 0]).unwrap(), a));
         assert!(l.divides(0, a));
-        assert_eq!(l.unpack(l.div(a, l.pack(&[2, 0, 0, 1]).unwrap())), vec![0, 1, 0, 2]);
+        assert_eq!(
+            l.unpack(l.div(a, l.pack(&[2, 0, 0, 1]).unwrap())),
+            vec![0, 1, 0, 2]
+        );
     }
 }

@@ -1,0 +1,231 @@
+//! `kamnf twist`: the twist determinants D4 .. D_{2N} of step 4 of the proof of Theorem
+//! Th:KAMUWV and the certified proof that they cannot all vanish on f1 > f2 > 0.
+
+use crate::output::{json, Format};
+use crate::Outcome;
+use kamnf_poly::{MPoly, Show, Style};
+use kamnf_twist::check::check;
+use kamnf_twist::determinants::Determinant;
+use kamnf_twist::prove::{check_order, prove, MAX_ORDER, MIN_ORDER};
+use serde::ser::{SerializeMap, Serializer};
+use serde::Serialize;
+
+#[derive(clap::Args, Clone, Debug)]
+#[command(
+    after_help = "Examples:\n  kamnf twist\n  kamnf twist --order 3\n  kamnf twist --order 5 --format json\n  kamnf twist --format latex > twist.tex"
+)]
+pub struct Args {
+    /// Determinants D4 .. D_{2N}: N >= 3 (D4 and D6 already suffice; the paper uses N = 4),
+    /// N <= 6.
+    #[arg(long, default_value_t = 4)]
+    pub order: u32,
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+pub fn run(a: &Args) -> Result<Outcome, String> {
+    check_order(a.order).map_err(|e| format!("--{e}"))?;
+    let t = prove(a.order).map_err(|e| e.to_string())?;
+    let verdicts = check(&t.proof);
+    let ok = kamnf_twist::all_verified(&t.proof);
+    let text = match a.format {
+        Format::Json => json(&Json {
+            order: a.order,
+            d: DMap(&t.determinants),
+            claims: t
+                .proof
+                .claims
+                .iter()
+                .zip(&verdicts)
+                .map(|(c, (_, r))| ClaimOut {
+                    id: &c.id,
+                    kind: c.evidence.kind(),
+                    statement: &c.statement,
+                    verified: r.is_ok(),
+                    error: r.as_ref().err().cloned(),
+                })
+                .collect(),
+            conclusion: conclusion(&t.proof.conclusion, ok),
+        }),
+        Format::Text => {
+            let mut out = format!(
+                "Twist determinants D_2k = H_2k(w1 = omega2, w2 = omega1), step 4 of the proof of Theorem Th:KAMUWV (order {}; orders {MIN_ORDER}..={MAX_ORDER} accepted)\n",
+                a.order
+            );
+            for d in &t.determinants {
+                out.push_str(&format!("D{} = {}\n", d.index, d.d.show(Style::Text)));
+            }
+            out.push_str(&format!(
+                "\nClaims ({}), each re-verified by the independent checker:\n",
+                verdicts.len()
+            ));
+            for (c, (_, r)) in t.proof.claims.iter().zip(&verdicts) {
+                let v = match r {
+                    Ok(()) => "verified".to_string(),
+                    Err(e) => format!("FAILED: {e}"),
+                };
+                out.push_str(&format!(
+                    "[{v}] {} ({}): {}\n",
+                    c.id,
+                    c.evidence.kind(),
+                    c.statement
+                ));
+            }
+            out.push_str(&format!("\n{}\n", conclusion(&t.proof.conclusion, ok)));
+            out
+        }
+        Format::Latex => latex(&t.determinants, &t.proof, &verdicts, ok),
+    };
+    Ok(Outcome { text, ok })
+}
+
+fn conclusion(c: &str, ok: bool) -> String {
+    if ok {
+        c.to_string()
+    } else {
+        format!("NOT PROVED: some claim failed to check. (The intended conclusion was: {c})")
+    }
+}
+
+/// `{"4": "...", "6": ...}` in numeric order.
+struct DMap<'a>(&'a [Determinant]);
+
+impl Serialize for DMap<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(Some(self.0.len()))?;
+        for d in self.0 {
+            m.serialize_entry(&d.index.to_string(), &d.d.show(Style::Cas))?;
+        }
+        m.end()
+    }
+}
+
+#[derive(Serialize)]
+struct ClaimOut<'a> {
+    id: &'a str,
+    kind: &'static str,
+    statement: &'a str,
+    verified: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error: Option<String>,
+}
+
+#[derive(Serialize)]
+struct Json<'a> {
+    order: u32,
+    #[serde(rename = "D")]
+    d: DMap<'a>,
+    claims: Vec<ClaimOut<'a>>,
+    conclusion: String,
+}
+
+/// Text-mode LaTeX for a statement.
+fn escape(s: &str) -> String {
+    let mut o = String::new();
+    for ch in s.chars() {
+        match ch {
+            '\\' => o.push_str("\\textbackslash{}"),
+            '{' | '}' | '$' | '&' | '#' | '%' | '_' => {
+                o.push('\\');
+                o.push(ch);
+            }
+            '^' => o.push_str("\\textasciicircum{}"),
+            '~' => o.push_str("\\textasciitilde{}"),
+            '<' => o.push_str("\\textless{}"),
+            '>' => o.push_str("\\textgreater{}"),
+            '*' => o.push_str("$\\cdot$"),
+            _ => o.push(ch),
+        }
+    }
+    o
+}
+
+/// One determinant in the paper's factored style, the polynomial factor broken over lines
+/// (four terms a line).
+fn latex_determinant(d: &Determinant) -> String {
+    let f = d.d.factored();
+    let names = ["(f_{1} + f_{2})", "(f_{1} - f_{2})"];
+    let mut pre = String::new();
+    if f.content.is_negative() {
+        pre.push('-');
+    }
+    pre.push_str(&f.content.abs().show(Style::Latex));
+    for (k, &e) in f.up.iter().enumerate() {
+        if e > 0 {
+            pre.push_str(&format!(" {}^{{{e}}}", names[k]));
+        }
+    }
+    let mut den = String::new();
+    for (k, &e) in f.down.iter().enumerate() {
+        if e > 0 {
+            den.push_str(&format!(" {}^{{{e}}}", names[k]));
+        }
+    }
+    let pre = if den.is_empty() {
+        pre
+    } else {
+        format!("\\frac{{{pre}}}{{{den}}}")
+    };
+    let terms: Vec<String> = f
+        .rest
+        .terms()
+        .map(|(e, c)| {
+            MPoly::monomial(f.rest.vars(), &e, c.clone())
+                .map(|m| m.show_as(Style::Latex))
+                .unwrap_or_default()
+        })
+        .collect();
+    let mut lines = Vec::new();
+    for (i, chunk) in terms.chunks(4).enumerate() {
+        let mut line = String::new();
+        for (j, t) in chunk.iter().enumerate() {
+            let (neg, body) = match t.strip_prefix('-') {
+                Some(b) => (true, b),
+                None => (false, t.as_str()),
+            };
+            if i == 0 && j == 0 {
+                line.push_str(if neg { "-" } else { "" });
+            } else {
+                line.push_str(if neg { " - " } else { " + " });
+            }
+            line.push_str(body);
+        }
+        lines.push(line);
+    }
+    format!(
+        "\\begin{{align*}}\nD_{{{}}} = {pre} \\bigl(&{}\\bigr)\n\\end{{align*}}\n",
+        d.index,
+        lines.join("\\\\\n&\\quad ")
+    )
+}
+
+fn latex(
+    dets: &[Determinant],
+    proof: &kamnf_twist::Proof,
+    verdicts: &[kamnf_twist::check::Verdict],
+    ok: bool,
+) -> String {
+    let mut body = String::new();
+    body.push_str("\\section*{Twist determinants}\n$D_{2k} = H_{2k}(w_1 = \\omega_2, w_2 = \\omega_1)$, step 4 of the proof of Theorem Th:KAMUWV.\n");
+    for d in dets {
+        body.push_str(&latex_determinant(d));
+    }
+    body.push_str("\\section*{Claims}\n\\begin{enumerate}\n");
+    for (c, (_, r)) in proof.claims.iter().zip(verdicts) {
+        let v = match r {
+            Ok(()) => "verified".to_string(),
+            Err(e) => format!("FAILED: {}", escape(e)),
+        };
+        body.push_str(&format!(
+            "\\item \\textbf{{{}}} ({}, {v}): {}\n",
+            escape(&c.id),
+            escape(c.evidence.kind()),
+            escape(&c.statement)
+        ));
+    }
+    body.push_str("\\end{enumerate}\n\\section*{Conclusion}\n");
+    body.push_str(&escape(&conclusion(&proof.conclusion, ok)));
+    format!(
+        "\\documentclass{{article}}\n\\usepackage{{amsmath}}\n\\usepackage[margin=2cm]{{geometry}}\n\\allowdisplaybreaks\n\\sloppy\n\\begin{{document}}\n{body}\n\\end{{document}}\n"
+    )
+}

@@ -1,0 +1,90 @@
+//! `kamnf twist`: exit codes, and every claim verified in the JSON.
+
+use std::process::Command;
+
+fn kamnf(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_kamnf"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+#[test]
+fn json_lists_the_determinants_and_every_claim_verified() {
+    let out = kamnf(&["twist", "--format", "json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let d = v["D"].as_object().unwrap();
+    assert_eq!(d.keys().cloned().collect::<Vec<_>>(), ["4", "6", "8"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    let (i4, i6, i8) = (
+        text.find("\"4\"").unwrap(),
+        text.find("\"6\"").unwrap(),
+        text.find("\"8\"").unwrap(),
+    );
+    assert!(i4 < i6 && i6 < i8, "keys of D in numeric order");
+    assert!(d["4"]
+        .as_str()
+        .unwrap()
+        .starts_with("128*(f1 + f2)^5*(f1 - f2)^2*"));
+    let claims = v["claims"].as_array().unwrap();
+    assert!(claims.len() > 20);
+    for c in claims {
+        assert_eq!(c["verified"], true, "{c}");
+        assert!(c["kind"].is_string() && c["statement"].is_string());
+    }
+    for id in [
+        "R6.roots",
+        "R6.paper",
+        "R8.paper",
+        "printed.gcd",
+        "R6R8.gcd.roots",
+    ] {
+        assert!(claims.iter().any(|c| c["id"] == id), "missing {id}");
+    }
+    assert!(v["conclusion"]
+        .as_str()
+        .unwrap()
+        .contains("D4 and D6 never vanish together"));
+}
+
+#[test]
+fn text_and_latex() {
+    let out = kamnf(&["twist", "--order", "3"]);
+    assert_eq!(out.status.code(), Some(0));
+    let s = String::from_utf8(out.stdout).unwrap();
+    assert!(s.contains("[verified] R6.roots"));
+    assert!(!s.contains("FAILED"));
+    let out = kamnf(&["twist", "--format", "latex"]);
+    assert_eq!(out.status.code(), Some(0));
+    let s = String::from_utf8(out.stdout).unwrap();
+    assert!(s.starts_with("\\documentclass{article}") && s.trim_end().ends_with("\\end{document}"));
+    assert!(s.contains("\\usepackage{amsmath}") && s.contains("\\begin{align*}"));
+    let opens = s.matches('{').count() - s.matches("\\{").count();
+    let closes = s.matches('}').count() - s.matches("\\}").count();
+    assert_eq!(opens, closes, "balanced braces");
+}
+
+#[test]
+fn bad_input_is_one_line_and_exit_2() {
+    for args in [
+        &["twist", "--order", "2"][..],
+        &["twist", "--order", "1"],
+        &["twist", "--order", "99"],
+        &["twist", "--order", "x"],
+        &["twist", "--format", "xml"],
+    ] {
+        let out = kamnf(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(out.stdout.is_empty());
+    }
+    let err = String::from_utf8(kamnf(&["twist", "--order", "2"]).stderr).unwrap();
+    assert!(err.contains("D4 alone vanishes"), "{err}");
+}
