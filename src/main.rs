@@ -29,6 +29,8 @@ enum Command {
     Errata(commands::errata::Args),
     /// Twist determinants D4..D2N and the certified twist proof (step 4 of Th:KAMUWV).
     Twist(commands::twist::Args),
+    /// Reduced periods of eq. (HamToBeNormaled) against the normal forms (Table nf-ok-table).
+    Periods(commands::periods::Args),
 }
 
 /// What a subcommand returns: the text to print, and whether every check held.
@@ -60,6 +62,7 @@ fn main() -> ExitCode {
         Some(Command::NormalForm(a)) => commands::normal_form::run(&a),
         Some(Command::Errata(a)) => commands::errata::run(&a),
         Some(Command::Twist(a)) => commands::twist::run(&a),
+        Some(Command::Periods(a)) => commands::periods::run(&a),
         None => commands::normal_form::run(&commands::normal_form::Args::default()),
     };
     match result {

@@ -2,5 +2,6 @@
 
 pub mod errata;
 pub mod normal_form;
+pub mod periods;
 pub mod style;
 pub mod twist;

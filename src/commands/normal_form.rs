@@ -3,8 +3,10 @@
 use super::style::{collected, common_factor};
 use crate::output::{json, Format};
 use crate::Outcome;
-use kamnf_birkhoff::normal_form::{normal_form, symbolic, NormalForm, CONVENTION, MAX_ORDER};
+use kamnf_birkhoff::consolidate::symbolic_fast;
+use kamnf_birkhoff::normal_form::{normal_form, NormalForm, CONVENTION, MAX_ORDER};
 use kamnf_birkhoff::Params;
+use kamnf_poly::mpoly::latex_name;
 use kamnf_poly::{MPoly, Param, Rat, Ring, Show, Style};
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
@@ -79,7 +81,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     check_order(a.order)?;
     let text = match &a.at {
         None => {
-            let nf = symbolic(a.order).map_err(|e| e.to_string())?;
+            let nf = symbolic_fast(a.order).map_err(|e| e.to_string())?;
             render(&nf, None, a.format)
         }
         Some(s) => {
@@ -211,36 +213,51 @@ fn latex_doc<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>) -> St
 }
 
 /// One H_{2k} in LaTeX; symbolic parts get the paper's common factor and collected
-/// coefficients (one term a line), numeric ones print as they are.
+/// coefficients, one term (and one power of mu) a line; numeric ones print as they are.
 fn latex_part<S: Show + Ring>(p: &MPoly<S>) -> String {
     let any: &dyn std::any::Any = p;
     let Some(pp) = any.downcast_ref::<MPoly<Param>>() else {
         return format!("&{}", p.to_latex());
     };
-    let coeffs: Vec<Param> = pp.coeffs().to_vec();
-    let common = common_factor(&coeffs);
-    let mut terms = Vec::new();
-    for (e, c) in pp.terms() {
-        let inner = c.div(&common).expect("common factor divides");
-        let mono = kamnf_poly::mpoly::latex_name("w1");
-        let mono2 = kamnf_poly::mpoly::latex_name("w2");
-        let pw = |n: &str, k: u32| match k {
-            0 => String::new(),
-            1 => n.to_string(),
-            _ => format!("{n}^{{{k}}}"),
-        };
-        let m = [pw(&mono, e[0]), pw(&mono2, e[1])]
+    let common = common_factor(pp.coeffs());
+    let mut lines = Vec::new();
+    for (i, (e, c)) in pp.terms().enumerate() {
+        let inner = c.div(&common).expect("the common factor divides");
+        let col = collected(&inner, Style::Latex);
+        let mono = ["w1", "w2"]
             .iter()
-            .filter(|s| !s.is_empty())
-            .cloned()
+            .zip(&e)
+            .filter(|(_, &k)| k > 0)
+            .map(|(n, &k)| {
+                if k == 1 {
+                    latex_name(n)
+                } else {
+                    format!("{}^{{{k}}}", latex_name(n))
+                }
+            })
             .collect::<Vec<_>>()
             .join(" ");
-        let body = collected(&inner, Style::Latex);
-        terms.push(format!("\\bigl({body}\\bigr) {m}"));
+        let sign = match (i, col.negative) {
+            (0, false) => "",
+            (0, true) => "-",
+            (_, false) => "+ ",
+            (_, true) => "- ",
+        };
+        if col.lines.len() == 1 {
+            lines.push(format!("&{sign}{} {mono}", col.lines[0]));
+        } else {
+            lines.push(format!("&{sign}\\bigl({}", col.lines[0]));
+            for l in &col.lines[1..col.lines.len() - 1] {
+                lines.push(format!("&\\qquad {l}"));
+            }
+            lines.push(format!(
+                "&\\qquad {}\\bigr) {mono}",
+                col.lines[col.lines.len() - 1]
+            ));
+        }
     }
-    format!(
-        "{} \\Bigl(&{}\\Bigr)",
-        common.show(Style::Latex),
-        terms.join("\\\\\n&\\quad + ")
-    )
+    let last = lines.len() - 1;
+    lines[last].push_str("\\Bigr)");
+    lines[0] = format!("{} \\Bigl({}", common.show(Style::Latex), lines[0]);
+    lines.join("\\\\\n")
 }

@@ -56,6 +56,28 @@ pub const PRINTED_A: &[(&str, &str)] = &[
     ),
 ];
 
+/// D4, D6, D8 as printed in step 4 of the proof of Th:KAMUWV (index k: D_{2k}).
+pub const PRINTED_D: &[(usize, &str)] = &[
+    (2, "128*(f1-f2)^2*(f1+f2)^5*(-(f1+f2)*(f1^2+4*f1*f2+f2^2)*mu+(f1^2+10*f1*f2+f2^2)*f1*f2)"),
+    (
+        3,
+        "-2048*(f1+f2)^9*((2*f1^2+13*f1*f2+2*f2^2)*(f1+f2)^2*mu^2-(f1+f2)*(11*f1^2+46*f1*f2+11*f2^2)*mu*f1*f2\
+         +(9*f1^2+50*f1*f2+9*f2^2)*f1^2*f2^2)*(f1-f2)",
+    ),
+    (
+        4,
+        "16384*(f1+f2)^11*(-2*(8*f1^4+91*f1^3*f2+177*f1^2*f2^2+91*f1*f2^3+8*f2^4)*(f1+f2)^3*mu^3\
+         +(2*f1^6+150*f1^5*f2+1113*f1^4*f2^2+1970*f1^3*f2^3+1113*f1^2*f2^4+150*f1*f2^5+2*f2^6)*(f1+f2)^2*mu^2\
+         -(f1+f2)*(4*f1^6+345*f1^5*f2+2226*f1^4*f2^2+3850*f1^3*f2^3+2226*f1^2*f2^4+345*f1*f2^5+4*f2^6)*mu*f1*f2\
+         +(2*f1^6+211*f1^5*f2+1466*f1^4*f2^2+2642*f1^3*f2^3+1466*f1^2*f2^4+211*f1*f2^5+2*f2^6)*f1^2*f2^2)",
+    ),
+];
+
+/// The twist determinant `D_{2k} = H_{2k}(omega2, omega1)` of the Arnold stability theorem.
+pub fn twist_determinant(h: &MPoly<Param>, omega1: &Param, omega2: &Param) -> Result<Param, Error> {
+    h.eval(&[omega2.clone(), omega1.clone()])
+}
+
 /// A printed H_{2k}: prefactor and the fragment before "1<->2", as (name of A, multiplier,
 /// exponent of w1, exponent of w2), exactly as printed.
 pub struct PrintedH {
@@ -197,6 +219,7 @@ pub fn read_printed(ph: &PrintedH) -> Result<Reading, Error> {
 /// computed one; confirms each engine value by the complex Birkhoff route at a rational point.
 pub fn normal_form_errata(nf: &NormalForm<Param>) -> Result<Vec<Erratum>, Error> {
     let mut out = Vec::new();
+    let space = ParamSpace::standard();
     // the second route, at one rational point, for the confirmations
     let point = [
         Rat::from(3),
@@ -236,6 +259,22 @@ pub fn normal_form_errata(nf: &NormalForm<Param>) -> Result<Vec<Erratum>, Error>
         if r.h == *engine {
             continue;
         }
+        // the paper's own D_{2k} decides between the printed H and the engine's
+        let printed_d = PRINTED_D
+            .iter()
+            .find(|(k, _)| *k == ph.k)
+            .map(|(_, s)| parse_param(&space, s))
+            .transpose()?;
+        let d_of = |h: &MPoly<Param>| twist_determinant(h, &nf.omega1, &nf.omega2);
+        let d_verdict = match &printed_d {
+            Some(d) => format!(
+                "Computed: D{k2} = H{k2}(omega2, omega1) from the engine's H{k2} {} the printed D{k2}; from the printed H{k2} it {}.",
+                if d_of(engine)? == *d { "equals" } else { "differs from" },
+                if d_of(&r.h)? == *d { "equals it too" } else { "does not" },
+                k2 = 2 * ph.k
+            ),
+            None => String::new(),
+        };
         // the printed H up to the two misprints seen in it: w1/w2 exchanged, overall sign
         let found = [(true, false), (false, true), (true, true)]
             .into_iter()
@@ -257,8 +296,7 @@ pub fn normal_form_errata(nf: &NormalForm<Param>) -> Result<Vec<Erratum>, Error>
                     explanation: format!(
                         "Every printed coefficient stands on the mirror monomial: the printed H{k2} is the engine's with w1 and \
                          w2 exchanged (equivalently, with f1 and f2 exchanged in the A_ij){also}. The engine's w1 is the mode of \
-                         frequency omega1 (H2 = omega1 w1 - omega2 w2); with the printed labels, D{k2} = H{k2}(omega2, omega1) \
-                         would not be the paper's own printed D{k2}. {c}",
+                         frequency omega1 (H2 = omega1 w1 - omega2 w2). {d_verdict} {c}",
                         k2 = 2 * ph.k,
                         also = if ng { ", and its sign is flipped, see the next item" } else { "" },
                         c = confirm(ph.k)
@@ -305,7 +343,6 @@ pub fn normal_form_errata(nf: &NormalForm<Param>) -> Result<Vec<Erratum>, Error>
         }
     }
     // step 2: the linearisation
-    let space = ParamSpace::standard();
     let lin = linearisation(&Params::symbolic())?;
     for (i, row) in PRINTED_LINEARISATION.iter().enumerate() {
         for (j, s) in row.iter().enumerate() {

@@ -48,3 +48,20 @@ fn errata_list_names_every_disagreement() {
         .filter(|x| x.kind == "swap")
         .all(|x| x.explanation.contains("gives the engine's value")));
 }
+
+#[test]
+fn printed_d4_d6_d8_are_the_engines() {
+    use kamnf_birkhoff::paper::{twist_determinant, PRINTED_D};
+    use kamnf_poly::{parse::parse_param, ParamSpace};
+    let nf = symbolic(4).unwrap();
+    let s = ParamSpace::standard();
+    for (k, printed) in PRINTED_D {
+        let d = twist_determinant(&nf.h[*k], &nf.omega1, &nf.omega2).unwrap();
+        assert_eq!(d, parse_param(&s, printed).unwrap(), "D{}", 2 * k);
+        // and the printed H, read literally, would give a different D
+        let ph = PRINTED_H.iter().find(|p| p.k == *k).unwrap();
+        let literal =
+            twist_determinant(&read_printed(ph).unwrap().h, &nf.omega1, &nf.omega2).unwrap();
+        assert_ne!(literal, d, "D{} from the printed H", 2 * k);
+    }
+}

@@ -68,3 +68,14 @@ fn consolidated_route_equals_the_direct_symbolic_route() {
         assert_eq!(direct.h, fast.h, "order {n}");
     }
 }
+
+/// The same at higher orders, where debug builds are slow.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "heavy: run with --release")]
+fn consolidated_route_equals_the_direct_symbolic_route_to_h16() {
+    for n in 6..=8 {
+        let direct = symbolic(n).unwrap();
+        let fast = kamnf_birkhoff::consolidate::symbolic_fast(n).unwrap();
+        assert_eq!(direct.h, fast.h, "order {n}");
+    }
+}

@@ -1,0 +1,313 @@
+//! `kamnf periods`: the check of the Remark after Theorem Th:KAMUWV — periods of the
+//! SO(2)-reduced motion of eq. (HamToBeNormaled), integrated numerically, against the periods
+//! of the truncated normal forms H^nf_2i of eq. (nfs) (Table nf-ok-table).
+
+use crate::output::{json, Format};
+use crate::Outcome;
+use kamnf_birkhoff::normal_form::{symbolic, MAX_ORDER};
+use kamnf_periodcheck::float::{to_fixed, to_sci};
+use kamnf_periodcheck::nf_period::NfNumeric;
+use kamnf_periodcheck::plot::{svg, Series};
+use kamnf_periodcheck::reduced::Coords;
+use kamnf_periodcheck::table::{compute, Config, Table};
+use kamnf_periodcheck::{expr, Real, DD};
+use kamnf_poly::{MPoly, Param};
+use serde::ser::{SerializeMap, Serializer};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::io::IsTerminal;
+
+/// `--precision`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum Precision {
+    #[default]
+    F64,
+    /// double-double, about 32 digits
+    Dd,
+}
+
+#[derive(clap::Args, Clone, Debug)]
+#[command(
+    after_help = "Initial data: q = eps*q0 and u = eps*p0 in eq. (HamToBeNormaled) (this reproduces Table nf-ok-table).\n\
+Periods: T^nf_2i = 2 pi m / |dH/dw1 + dH/dw2| with m = 4(f1-f2)(f1+f2) (eq. (nfpers) prints the frequency).\n\n\
+Examples:\n  kamnf periods\n  kamnf periods --precision dd --format json\n  kamnf periods --f1 3 --f2 1 --mu 1/2 --orders 4,6,8,10 --plot periods.svg"
+)]
+pub struct Args {
+    /// f1 (> f2): a number or expression, e.g. sqrt(5)/2
+    #[arg(long, default_value = "sqrt(5)/2", allow_hyphen_values = true)]
+    pub f1: String,
+    /// f2 (> 0)
+    #[arg(long, default_value = "1", allow_hyphen_values = true)]
+    pub f2: String,
+    #[arg(long, default_value = "1/2", allow_hyphen_values = true)]
+    pub mu: String,
+    /// q0 = a,b: the initial q is eps*q0
+    #[arg(long, default_value = "0.5,1.0", allow_hyphen_values = true)]
+    pub q0: String,
+    /// p0 = c,d: the initial u is eps*p0
+    #[arg(long, default_value = "-0.75,0", allow_hyphen_values = true)]
+    pub p0: String,
+    /// Comma-separated eps values
+    #[arg(
+        long,
+        default_value = "0.0001,0.0002,0.0004,0.0008,0.0016",
+        allow_hyphen_values = true
+    )]
+    pub eps: String,
+    /// Comma-separated even orders 2i of the normal forms H^nf_2i
+    #[arg(long, default_value = "4,6,8")]
+    pub orders: String,
+    #[arg(long, value_enum, default_value_t = Precision::F64)]
+    pub precision: Precision,
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Write the log-log plot of |T^nf_2i - T| against eps to this SVG file
+    #[arg(long)]
+    pub plot: Option<std::path::PathBuf>,
+}
+
+fn list<R: Real>(flag: &str, s: &str) -> Result<Vec<R>, String> {
+    s.split(',')
+        .map(|x| expr::eval::<R>(x.trim()).map_err(|e| format!("--{flag}: {e}")))
+        .collect()
+}
+
+fn pair<R: Real>(flag: &str, s: &str) -> Result<[R; 2], String> {
+    let v = list::<R>(flag, s)?;
+    match v[..] {
+        [a, b] => Ok([a, b]),
+        _ => Err(format!(
+            "--{flag} needs two numbers a,b; got {} ('{s}')",
+            v.len()
+        )),
+    }
+}
+
+/// The requested orders: even, 2..=2*MAX_ORDER.
+pub fn parse_orders(s: &str) -> Result<Vec<u32>, String> {
+    let mut out = Vec::new();
+    for t in s.split(',') {
+        let o: u32 = t.trim().parse().map_err(|_| {
+            format!(
+                "--orders: '{}' is not an order (even integers such as 4,6,8)",
+                t.trim()
+            )
+        })?;
+        if o < 2 || o % 2 == 1 || o > 2 * MAX_ORDER {
+            return Err(format!("--orders: the normal form is computed at the even orders 2..={} (H2..H{}); {o} is not one of them", 2 * MAX_ORDER, 2 * MAX_ORDER));
+        }
+        if !out.contains(&o) {
+            out.push(o);
+        }
+    }
+    Ok(out)
+}
+
+fn config<R: Real>(a: &Args, orders: &[u32]) -> Result<Config<R>, String> {
+    let one = |flag: &str, s: &str| expr::eval::<R>(s).map_err(|e| format!("--{flag}: {e}"));
+    let eps = list::<R>("eps", &a.eps)?;
+    if let Some(e) = eps.iter().find(|e| !(**e > R::zero())) {
+        return Err(format!(
+            "--eps: every eps must be positive (got {})",
+            e.to_f64()
+        ));
+    }
+    Ok(Config {
+        f1: one("f1", &a.f1)?,
+        f2: one("f2", &a.f2)?,
+        mu: one("mu", &a.mu)?,
+        q0: pair("q0", &a.q0)?,
+        p0: pair("p0", &a.p0)?,
+        eps,
+        orders: orders.to_vec(),
+        coords: Coords::Qu,
+    })
+}
+
+/// Every digit the precision carries: fixed notation near 1, scientific otherwise.
+fn full<R: Real>(x: R) -> String {
+    let v = x.to_f64().abs();
+    if (1e-3..1e3).contains(&v) {
+        let mag = v.log10().floor() as i32;
+        to_fixed(x, (R::DIGITS as i32 - 1 - mag).max(0) as usize)
+    } else {
+        to_sci(x, R::DIGITS)
+    }
+}
+
+/// A JSON object keyed by order, in increasing order (4, 6, 8, 10 rather than 10, 4, ...).
+struct ByOrder<V>(Vec<(u32, V)>);
+
+impl<V: Serialize> Serialize for ByOrder<V> {
+    fn serialize<Z: Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
+        let mut m = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            m.serialize_entry(&k.to_string(), v)?;
+        }
+        m.end()
+    }
+}
+
+#[derive(Serialize)]
+struct JsonRow {
+    eps: String,
+    #[serde(rename = "T_over_T0")]
+    t_over_t0: String,
+    #[serde(rename = "Tnf_over_T0")]
+    tnf_over_t0: ByOrder<String>,
+    r: ByOrder<Option<f64>>,
+    energy: String,
+    momentum: String,
+}
+
+#[derive(Serialize)]
+struct Json {
+    #[serde(rename = "T0")]
+    t0: String,
+    precision: &'static str,
+    parameters: BTreeMap<&'static str, String>,
+    convention: &'static str,
+    rows: Vec<JsonRow>,
+}
+
+const CONVENTION: &str = "q = eps*q0, u = eps*p0 in eq. (HamToBeNormaled); T = period of the SO(2)-reduced motion (first return of the invariants w1..w4); T^nf_2i = 2*pi*m/|dH^nf_2i/dw1 + dH^nf_2i/dw2| at the same energy H-H(0) and momentum J = -w1+w2, m = 4(f1-f2)(f1+f2); r_2i = ln|d(eps')/d(eps)|/ln(eps'/eps) with eps' the next eps (log2 of the ratio when eps doubles), d = T^nf_2i - T";
+
+fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
+    let params: BTreeMap<&'static str, String> = [
+        ("f1", a.f1.clone()),
+        ("f2", a.f2.clone()),
+        ("mu", a.mu.clone()),
+        ("q0", a.q0.clone()),
+        ("p0", a.p0.clone()),
+    ]
+    .into_iter()
+    .collect();
+    Ok(match a.format {
+        Format::Json => json(&Json {
+            t0: full(t.t0),
+            precision: R::NAME,
+            parameters: params,
+            convention: CONVENTION,
+            rows: t
+                .rows
+                .iter()
+                .map(|r| JsonRow {
+                    eps: full(r.eps),
+                    t_over_t0: full(r.t / t.t0),
+                    tnf_over_t0: ByOrder(
+                        t.orders
+                            .iter()
+                            .zip(&r.tnf)
+                            .map(|(o, v)| (*o, full(*v / t.t0)))
+                            .collect(),
+                    ),
+                    r: ByOrder(t.orders.iter().zip(&r.r).map(|(o, v)| (*o, *v)).collect()),
+                    energy: to_sci(r.energy, R::DIGITS),
+                    momentum: to_sci(r.momentum, R::DIGITS),
+                })
+                .collect(),
+        }),
+        Format::Text => {
+            let mut s = format!(
+                "Periods of the SO(2)-reduced motion of eq. (HamToBeNormaled) against the normal forms H^nf_2i of eq. (nfs)\n\
+                 f1 = {}, f2 = {}, mu = {}, q0 = ({}), p0 = ({}), precision {}\nT0 = 2 pi/(f1 - f2) = {}\nConvention: {CONVENTION}\n\n",
+                a.f1, a.f2, a.mu, a.q0, a.p0, R::NAME, full(t.t0)
+            );
+            let w = R::DIGITS + 2;
+            s.push_str(&format!("{:<12} {:<w$}", "eps", "T/T0"));
+            for o in &t.orders {
+                s.push_str(&format!(
+                    " {:<w$} {:>7}",
+                    format!("T^nf_{o}/T0"),
+                    format!("r_{o}")
+                ));
+            }
+            s.push('\n');
+            for r in &t.rows {
+                s.push_str(&format!(
+                    "{:<12} {:<w$}",
+                    format!("{:e}", r.eps.to_f64()),
+                    full(r.t / t.t0)
+                ));
+                for (k, v) in r.tnf.iter().enumerate() {
+                    let rr = r.r[k].map(|x| format!("{x:.3}")).unwrap_or_default();
+                    s.push_str(&format!(" {:<w$} {:>7}", full(*v / t.t0), rr));
+                }
+                s.push('\n');
+            }
+            s
+        }
+        Format::Latex => {
+            let cols = "|c|".to_string() + &"cc|".repeat(t.orders.len());
+            let mut s =
+                format!("\\begin{{tabular}}{{|c{cols}}}\n\\hline\n$\\epsilon$&$T(\\epsilon)/T_0$");
+            for o in &t.orders {
+                s.push_str(&format!(
+                    "&$T^{{\\text{{nf}}}}_{{{o}}}(\\epsilon)/T_0$&$r_{{{o},\\epsilon}}$"
+                ));
+            }
+            s.push_str("\\\\\n\\hline\\hline\n");
+            for r in &t.rows {
+                s.push_str(&format!("{}&{}", full(r.eps), full(r.t / t.t0)));
+                for (k, v) in r.tnf.iter().enumerate() {
+                    s.push_str(&format!(
+                        "&{}&{}",
+                        full(*v / t.t0),
+                        r.r[k].map(|x| format!("{x:.2}")).unwrap_or_default()
+                    ));
+                }
+                s.push_str("\\\\\n");
+            }
+            s.push_str("\\hline\n\\end{tabular}\n");
+            s
+        }
+    })
+}
+
+fn run_in<R: Real>(a: &Args, orders: &[u32], h: &[MPoly<Param>]) -> Result<String, String> {
+    let cfg = config::<R>(a, orders)?;
+    let nf = NfNumeric::from_symbolic(h, cfg.f1, cfg.f2, cfg.mu)?;
+    let tty = std::io::stderr().is_terminal();
+    let t = compute(&cfg, &nf, |j, n| {
+        if tty {
+            eprint!("\rkamnf periods: eps {}/{n} ", j + 1);
+        }
+    });
+    if tty {
+        eprint!("\r\x1b[K");
+    }
+    let t = t?;
+    if let Some(path) = &a.plot {
+        let series: Vec<Series> = t
+            .orders
+            .iter()
+            .enumerate()
+            .map(|(k, &o)| Series {
+                order: o,
+                points: t
+                    .rows
+                    .iter()
+                    .map(|r| (r.eps.to_f64(), ((r.tnf[k] - r.t) / t.t0).abs().to_f64()))
+                    .collect(),
+            })
+            .collect();
+        let title = format!(
+            "|T^nf_2i - T|/T0 against eps ({}), dashed: slope 2i",
+            R::NAME
+        );
+        std::fs::write(path, svg(&series, &title))
+            .map_err(|e| format!("--plot {}: {e}", path.display()))?;
+    }
+    render(a, &t)
+}
+
+pub fn run(a: &Args) -> Result<Outcome, String> {
+    let orders = parse_orders(&a.orders)?;
+    let n = (orders.iter().max().copied().unwrap_or(4) / 2).max(2);
+    let nf = symbolic(n).map_err(|e| e.to_string())?;
+    let text = match a.precision {
+        Precision::F64 => run_in::<f64>(a, &orders, &nf.h)?,
+        Precision::Dd => run_in::<DD>(a, &orders, &nf.h)?,
+    };
+    Ok(Outcome { text, ok: true })
+}

@@ -1,0 +1,106 @@
+//! `kamnf normal-form` end to end: snapshots of the symbolic H4, H6, H8 (text and LaTeX),
+//! the JSON contract, and the one-line errors.
+
+use std::process::Command;
+
+fn kamnf(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_kamnf"))
+        .args(args)
+        .output()
+        .expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn symbolic_h8_text_snapshot() {
+    let (code, out, _) = kamnf(&["normal-form"]);
+    assert_eq!(code, 0);
+    insta::assert_snapshot!("normal_form_h8_text", out);
+}
+
+#[test]
+fn symbolic_h8_latex_snapshot() {
+    let (code, out, _) = kamnf(&["normal-form", "--format", "latex"]);
+    assert_eq!(code, 0);
+    assert!(out.starts_with("\\documentclass"));
+    insta::assert_snapshot!("normal_form_h8_latex", out);
+}
+
+#[test]
+fn json_has_the_documented_keys_and_exact_values() {
+    let (code, out, _) = kamnf(&[
+        "normal-form",
+        "--at",
+        "f1=3,f2=1,mu=1/2",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["order"], 4);
+    assert_eq!(v["parameters"]["mu"], "1/2");
+    assert_eq!(v["omega1"], "96");
+    assert_eq!(v["omega2"], "32");
+    assert!(v["convention"]
+        .as_str()
+        .unwrap()
+        .contains("4(f1-f2)(f1+f2)"));
+    let keys: Vec<&String> = v["H"].as_object().unwrap().keys().collect();
+    assert_eq!(keys, ["2", "4", "6", "8"]);
+    // H4 at (3, 1, 1/2): 8*4^4*(3 - 1/2) w1^2 = 5120 w1^2
+    assert_eq!(v["H"]["4"][0]["coeff"], "5120");
+    assert_eq!(
+        (v["H"]["4"][0]["w1"].as_u64(), v["H"]["4"][0]["w2"].as_u64()),
+        (Some(2), Some(0))
+    );
+    let (_, sym, _) = kamnf(&["normal-form", "--format", "json"]);
+    let s: serde_json::Value = serde_json::from_str(&sym).unwrap();
+    assert!(s["parameters"].is_null());
+    assert_eq!(s["H"]["4"][0]["coeff"], "8*(f1 + f2)^4*(f1 - mu)");
+}
+
+#[test]
+fn output_is_deterministic() {
+    let a = kamnf(&["normal-form", "--order", "5", "--format", "json"]);
+    let b = kamnf(&["normal-form", "--order", "5", "--format", "json"]);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn bad_input_is_one_line_and_exit_2() {
+    for args in [
+        &["normal-form", "--order", "1"][..],
+        &["normal-form", "--order", "1000"],
+        &["normal-form", "--at", "f1=2,f2=2,mu=0"],
+        &["normal-form", "--at", "f1=1,f2=-1,mu=0"],
+        &["normal-form", "--at", "f1=2,f2=1"],
+        &["normal-form", "--at", "f1=x,f2=1,mu=0"],
+        &["normal-form", "--at", "f1=2,f2=1,mu=0,nu=3"],
+        &["normal-form", "--format", "xml"],
+        &["errata", "--format", "pdf"],
+    ] {
+        let (code, out, err) = kamnf(args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(out.is_empty(), "{args:?}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("kamnf: "), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn errata_json_is_a_list_of_the_documented_records() {
+    let (code, out, _) = kamnf(&["errata", "--format", "json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let list = v.as_array().unwrap();
+    assert!(!list.is_empty());
+    for e in list {
+        for k in ["item", "printed", "computed", "kind", "explanation"] {
+            assert!(e[k].is_string(), "{k} in {e}");
+        }
+    }
+}
