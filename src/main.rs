@@ -14,7 +14,7 @@ use std::process::ExitCode;
     name = "kamnf",
     version,
     about = "Exact normal forms, twist determinants and KAM stability certificates",
-    after_help = "Examples:\n  kamnf normal-form --order 4\n  kamnf normal-form --at f1=3,f2=1,mu=1/2 --format json\n  kamnf errata"
+    after_help = "Examples:\n  kamnf                      (the report: every step re-derived and checked)\n  kamnf normal-form --order 4\n  kamnf normal-form --at f1=3,f2=1,mu=1/2 --format json\n  kamnf errata"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -27,6 +27,8 @@ enum Command {
     NormalForm(commands::normal_form::Args),
     /// Every disagreement between the engine and the printed paper.
     Errata(commands::errata::Args),
+    /// The whole argument re-derived and checked (the default).
+    Report(commands::report::Args),
     /// Twist determinants D4..D2N and the certified twist proof (step 4 of Th:KAMUWV).
     Twist(commands::twist::Args),
     /// Reduced periods of eq. (HamToBeNormaled) against the normal forms (Table nf-ok-table).
@@ -63,7 +65,8 @@ fn main() -> ExitCode {
         Some(Command::Errata(a)) => commands::errata::run(&a),
         Some(Command::Twist(a)) => commands::twist::run(&a),
         Some(Command::Periods(a)) => commands::periods::run(&a),
-        None => commands::normal_form::run(&commands::normal_form::Args::default()),
+        Some(Command::Report(a)) => commands::report::run(&a),
+        None => commands::report::run(&commands::report::Args::default()),
     };
     match result {
         Ok(out) => {

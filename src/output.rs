@@ -17,3 +17,32 @@ pub fn json<T: serde::Serialize>(v: &T) -> String {
     s.push('\n');
     s
 }
+
+/// Text for LaTeX's text mode: special characters escaped.
+pub fn tex_text(s: &str) -> String {
+    let mut o = String::new();
+    for ch in s.chars() {
+        match ch {
+            '\\' => o.push_str("\\textbackslash{}"),
+            '{' | '}' | '$' | '&' | '#' | '%' | '_' => {
+                o.push('\\');
+                o.push(ch);
+            }
+            '^' => o.push_str("\\textasciicircum{}"),
+            '~' => o.push_str("\\textasciitilde{}"),
+            '<' => o.push_str("\\textless{}"),
+            '>' => o.push_str("\\textgreater{}"),
+            '*' => o.push_str("$\\cdot$"),
+            _ => o.push(ch),
+        }
+    }
+    o
+}
+
+/// A standalone document around `body`; every LaTeX output of kamnf goes through here, so
+/// that one preamble compiles them all.
+pub fn latex_document(body: &str) -> String {
+    format!(
+        "\\documentclass{{article}}\n\\usepackage{{amsmath}}\n\\usepackage[margin=2cm]{{geometry}}\n\\allowdisplaybreaks\n\\sloppy\n\\begin{{document}}\n{body}\n\\end{{document}}\n"
+    )
+}

@@ -1,7 +1,7 @@
 //! `kamnf errata`: every disagreement between the engine and the printed paper, each
 //! recomputed when the command runs.
 
-use crate::output::{json, Format};
+use crate::output::{json, latex_document, tex_text, Format};
 use crate::Outcome;
 use kamnf_birkhoff::paper::{normal_form_errata, Erratum};
 
@@ -24,7 +24,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     let text = match a.format {
         Format::Json => json(&list),
         Format::Text => text(&list),
-        Format::Latex => latex(&list),
+        Format::Latex => latex_document(&latex_body(&list)),
     };
     Ok(Outcome { text, ok: true })
 }
@@ -48,30 +48,19 @@ pub fn text(list: &[Erratum]) -> String {
     out
 }
 
-fn tex_escape(s: &str) -> String {
-    s.replace('\\', "\\textbackslash{}")
-        .replace('_', "\\_")
-        .replace('^', "\\^{}")
-        .replace('&', "\\&")
-        .replace('%', "\\%")
-        .replace('#', "\\#")
-        .replace('{', "\\{")
-        .replace('}', "\\}")
-        .replace("\\textbackslash\\{\\}", "\\textbackslash{}")
-}
-
-pub fn latex(list: &[Erratum]) -> String {
-    let mut out = String::from("\\documentclass{article}\n\\usepackage[margin=2cm]{geometry}\n\\begin{document}\n\\section*{Errata}\n\\begin{enumerate}\n");
+/// The LaTeX body: one item per erratum.
+pub fn latex_body(list: &[Erratum]) -> String {
+    let mut out = String::from("\\section*{Errata}\n\\begin{enumerate}\n");
     for e in list {
         out.push_str(&format!(
             "\\item \\textbf{{{}}} ({})\\\\\nPrinted: \\texttt{{\\detokenize{{{}}}}}\\\\\nComputed: \\texttt{{\\detokenize{{{}}}}}\\\\\n{}\n",
-            tex_escape(&e.item),
-            tex_escape(&e.kind),
+            tex_text(&e.item),
+            tex_text(&e.kind),
             e.printed,
             e.computed,
-            tex_escape(&e.explanation)
+            tex_text(&e.explanation)
         ));
     }
-    out.push_str("\\end{enumerate}\n\\end{document}\n");
+    out.push_str("\\end{enumerate}\n");
     out
 }

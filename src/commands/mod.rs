@@ -3,5 +3,6 @@
 pub mod errata;
 pub mod normal_form;
 pub mod periods;
+pub mod report;
 pub mod style;
 pub mod twist;

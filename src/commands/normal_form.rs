@@ -1,7 +1,7 @@
 //! `kamnf normal-form`: H2, H4, ..., H_{2N} of eq. (HamToBeNormaled).
 
 use super::style::{collected, common_factor};
-use crate::output::{json, Format};
+use crate::output::{json, latex_document, Format};
 use crate::Outcome;
 use kamnf_birkhoff::consolidate::symbolic_fast;
 use kamnf_birkhoff::normal_form::{normal_form, NormalForm, CONVENTION, MAX_ORDER};
@@ -139,6 +139,26 @@ struct Point {
     mu: String,
 }
 
+/// The JSON object `{"order", "parameters", "omega1", "omega2", "convention", "H"}`.
+pub fn json_value<S: Show + Ring>(
+    nf: &NormalForm<S>,
+    at: Option<&Params<Rat>>,
+) -> serde_json::Value {
+    let j = Json {
+        order: nf.order,
+        parameters: at.map(|p| Point {
+            f1: p.f1.to_string(),
+            f2: p.f2.to_string(),
+            mu: p.mu.to_string(),
+        }),
+        omega1: nf.omega1.show(Style::Cas),
+        omega2: nf.omega2.show(Style::Cas),
+        convention: CONVENTION,
+        h: HMap(nf),
+    };
+    serde_json::to_value(j).expect("serializable")
+}
+
 /// The normal form in the requested format.
 pub fn render<S: Show + Ring>(
     nf: &NormalForm<S>,
@@ -146,18 +166,7 @@ pub fn render<S: Show + Ring>(
     format: Format,
 ) -> String {
     match format {
-        Format::Json => json(&Json {
-            order: nf.order,
-            parameters: at.map(|p| Point {
-                f1: p.f1.to_string(),
-                f2: p.f2.to_string(),
-                mu: p.mu.to_string(),
-            }),
-            omega1: nf.omega1.show(Style::Cas),
-            omega2: nf.omega2.show(Style::Cas),
-            convention: CONVENTION,
-            h: HMap(nf),
-        }),
+        Format::Json => json(&json_value(nf, at)),
         Format::Text => {
             let mut out = String::new();
             let what = match at {
@@ -179,12 +188,12 @@ pub fn render<S: Show + Ring>(
             }
             out
         }
-        Format::Latex => latex_doc(nf, at),
+        Format::Latex => latex_document(&latex_body(nf, at)),
     }
 }
 
-/// A standalone document; the symbolic form in the paper's style.
-fn latex_doc<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>) -> String {
+/// The LaTeX body; the symbolic form in the paper's style.
+pub fn latex_body<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>) -> String {
     let mut body = String::new();
     for k in 1..=nf.order as usize {
         body.push_str(&format!(
@@ -203,9 +212,8 @@ fn latex_doc<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>) -> St
         ),
     };
     format!(
-        "\\documentclass{{article}}\n\\usepackage{{amsmath}}\n\\allowdisplaybreaks\n\\begin{{document}}\n\
-         \\noindent Normal form of eq.~(HamToBeNormaled) through $H_{{{}}}$, {what}. \
-         $\\omega_1 = {}$, $\\omega_2 = {}$.\n{body}\\end{{document}}\n",
+        "\\noindent Normal form of eq.~(HamToBeNormaled) through $H_{{{}}}$, {what}. \
+         $\\omega_1 = {}$, $\\omega_2 = {}$.\n{body}",
         2 * nf.order,
         nf.omega1.show(Style::Latex),
         nf.omega2.show(Style::Latex)

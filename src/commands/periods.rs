@@ -106,7 +106,10 @@ pub fn parse_orders(s: &str) -> Result<Vec<u32>, String> {
 fn config<R: Real>(a: &Args, orders: &[u32]) -> Result<Config<R>, String> {
     let one = |flag: &str, s: &str| expr::eval::<R>(s).map_err(|e| format!("--{flag}: {e}"));
     let eps = list::<R>("eps", &a.eps)?;
-    if let Some(e) = eps.iter().find(|e| !(**e > R::zero())) {
+    if let Some(e) = eps
+        .iter()
+        .find(|e| (**e).partial_cmp(&R::zero()) != Some(std::cmp::Ordering::Greater))
+    {
         return Err(format!(
             "--eps: every eps must be positive (got {})",
             e.to_f64()
@@ -266,6 +269,7 @@ fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
 
 fn run_in<R: Real>(a: &Args, orders: &[u32], h: &[MPoly<Param>]) -> Result<String, String> {
     let cfg = config::<R>(a, orders)?;
+    kamnf_periodcheck::hamiltonian::Model::new(cfg.f1, cfg.f2, cfg.mu)?;
     let nf = NfNumeric::from_symbolic(h, cfg.f1, cfg.f2, cfg.mu)?;
     let tty = std::io::stderr().is_terminal();
     let t = compute(&cfg, &nf, |j, n| {

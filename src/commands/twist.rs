@@ -1,12 +1,12 @@
 //! `kamnf twist`: the twist determinants D4 .. D_{2N} of step 4 of the proof of Theorem
 //! Th:KAMUWV and the certified proof that they cannot all vanish on f1 > f2 > 0.
 
-use crate::output::{json, Format};
+use crate::output::{json, latex_document, tex_text, Format};
 use crate::Outcome;
 use kamnf_poly::{MPoly, Show, Style};
 use kamnf_twist::check::check;
 use kamnf_twist::determinants::Determinant;
-use kamnf_twist::prove::{check_order, prove, MAX_ORDER, MIN_ORDER};
+use kamnf_twist::prove::{check_order, prove, Twist, MAX_ORDER, MIN_ORDER};
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 
@@ -29,24 +29,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     let verdicts = check(&t.proof);
     let ok = kamnf_twist::all_verified(&t.proof);
     let text = match a.format {
-        Format::Json => json(&Json {
-            order: a.order,
-            d: DMap(&t.determinants),
-            claims: t
-                .proof
-                .claims
-                .iter()
-                .zip(&verdicts)
-                .map(|(c, (_, r))| ClaimOut {
-                    id: &c.id,
-                    kind: c.evidence.kind(),
-                    statement: &c.statement,
-                    verified: r.is_ok(),
-                    error: r.as_ref().err().cloned(),
-                })
-                .collect(),
-            conclusion: conclusion(&t.proof.conclusion, ok),
-        }),
+        Format::Json => json(&json_value(&t, &verdicts)),
         Format::Text => {
             let mut out = format!(
                 "Twist determinants D_2k = H_2k(w1 = omega2, w2 = omega1), step 4 of the proof of Theorem Th:KAMUWV (order {}; orders {MIN_ORDER}..={MAX_ORDER} accepted)\n",
@@ -74,9 +57,33 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             out.push_str(&format!("\n{}\n", conclusion(&t.proof.conclusion, ok)));
             out
         }
-        Format::Latex => latex(&t.determinants, &t.proof, &verdicts, ok),
+        Format::Latex => latex_document(&latex_body(&t.determinants, &t.proof, &verdicts, ok)),
     };
     Ok(Outcome { text, ok })
+}
+
+/// The JSON object `{"order", "D", "claims", "conclusion"}`.
+pub fn json_value(t: &Twist, verdicts: &[kamnf_twist::check::Verdict]) -> serde_json::Value {
+    let ok = verdicts.iter().all(|(_, r)| r.is_ok());
+    let j = Json {
+        order: t.proof.order,
+        d: DMap(&t.determinants),
+        claims: t
+            .proof
+            .claims
+            .iter()
+            .zip(verdicts)
+            .map(|(c, (_, r))| ClaimOut {
+                id: &c.id,
+                kind: c.evidence.kind(),
+                statement: &c.statement,
+                verified: r.is_ok(),
+                error: r.as_ref().err().cloned(),
+            })
+            .collect(),
+        conclusion: conclusion(&t.proof.conclusion, ok),
+    };
+    serde_json::to_value(j).expect("serializable")
 }
 
 fn conclusion(c: &str, ok: bool) -> String {
@@ -117,27 +124,6 @@ struct Json<'a> {
     d: DMap<'a>,
     claims: Vec<ClaimOut<'a>>,
     conclusion: String,
-}
-
-/// Text-mode LaTeX for a statement.
-fn escape(s: &str) -> String {
-    let mut o = String::new();
-    for ch in s.chars() {
-        match ch {
-            '\\' => o.push_str("\\textbackslash{}"),
-            '{' | '}' | '$' | '&' | '#' | '%' | '_' => {
-                o.push('\\');
-                o.push(ch);
-            }
-            '^' => o.push_str("\\textasciicircum{}"),
-            '~' => o.push_str("\\textasciitilde{}"),
-            '<' => o.push_str("\\textless{}"),
-            '>' => o.push_str("\\textgreater{}"),
-            '*' => o.push_str("$\\cdot$"),
-            _ => o.push(ch),
-        }
-    }
-    o
 }
 
 /// One determinant in the paper's factored style, the polynomial factor broken over lines
@@ -199,7 +185,8 @@ fn latex_determinant(d: &Determinant) -> String {
     )
 }
 
-fn latex(
+/// The LaTeX body: determinants, claims, conclusion.
+pub fn latex_body(
     dets: &[Determinant],
     proof: &kamnf_twist::Proof,
     verdicts: &[kamnf_twist::check::Verdict],
@@ -214,18 +201,16 @@ fn latex(
     for (c, (_, r)) in proof.claims.iter().zip(verdicts) {
         let v = match r {
             Ok(()) => "verified".to_string(),
-            Err(e) => format!("FAILED: {}", escape(e)),
+            Err(e) => format!("FAILED: {}", tex_text(e)),
         };
         body.push_str(&format!(
             "\\item \\textbf{{{}}} ({}, {v}): {}\n",
-            escape(&c.id),
-            escape(c.evidence.kind()),
-            escape(&c.statement)
+            tex_text(&c.id),
+            tex_text(c.evidence.kind()),
+            tex_text(&c.statement)
         ));
     }
     body.push_str("\\end{enumerate}\n\\section*{Conclusion}\n");
-    body.push_str(&escape(&conclusion(&proof.conclusion, ok)));
-    format!(
-        "\\documentclass{{article}}\n\\usepackage{{amsmath}}\n\\usepackage[margin=2cm]{{geometry}}\n\\allowdisplaybreaks\n\\sloppy\n\\begin{{document}}\n{body}\n\\end{{document}}\n"
-    )
+    body.push_str(&tex_text(&conclusion(&proof.conclusion, ok)));
+    body
 }

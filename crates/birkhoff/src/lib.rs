@@ -17,6 +17,7 @@
 //! assert_eq!(nf.h[2].len(), 3);
 //! ```
 
+pub mod checks;
 pub mod complex_birkhoff;
 pub mod consolidate;
 pub mod hamiltonian;

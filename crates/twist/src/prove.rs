@@ -48,10 +48,11 @@ pub fn check_order(order: u32) -> Result<(), String> {
     Ok(())
 }
 
-/// Computes the symbolic normal form through H_{2N} and proves.
+/// Computes the symbolic normal form through H_{2N} (by the consolidated route, which the
+/// birkhoff tests compare with the direct one) and proves.
 pub fn prove(order: u32) -> Result<Twist, Error> {
     check_order(order).map_err(Error::Parse)?;
-    let nf = kamnf_birkhoff::symbolic(order)?;
+    let nf = kamnf_birkhoff::consolidate::symbolic_fast(order)?;
     prove_from(&nf)
 }
 
