@@ -13,10 +13,13 @@ pub struct Args {
     pub format: Format,
 }
 
-/// All errata, in the paper's order.
+/// All errata, in the paper's order: the normal form (steps 2-3; step 4 has none), then
+/// eq. (nfpers) and Table nf-ok-table.
 pub fn collect() -> Result<Vec<Erratum>, String> {
-    let nf = kamnf_birkhoff::symbolic(4).map_err(|e| e.to_string())?;
-    normal_form_errata(&nf).map_err(|e| e.to_string())
+    let nf = kamnf_birkhoff::consolidate::symbolic_fast(4).map_err(|e| e.to_string())?;
+    let mut list = normal_form_errata(&nf).map_err(|e| e.to_string())?;
+    list.extend(kamnf_periodcheck::paper::disagreements()?);
+    Ok(list)
 }
 
 pub fn run(a: &Args) -> Result<Outcome, String> {

@@ -4,7 +4,8 @@
 
 use crate::output::{json, Format};
 use crate::Outcome;
-use kamnf_birkhoff::normal_form::{symbolic, MAX_ORDER};
+use kamnf_birkhoff::consolidate::symbolic_fast;
+use kamnf_birkhoff::normal_form::MAX_ORDER;
 use kamnf_periodcheck::float::{to_fixed, to_sci};
 use kamnf_periodcheck::nf_period::NfNumeric;
 use kamnf_periodcheck::plot::{svg, Series};
@@ -64,6 +65,18 @@ pub struct Args {
     /// Write the log-log plot of |T^nf_2i - T| against eps to this SVG file
     #[arg(long)]
     pub plot: Option<std::path::PathBuf>,
+}
+
+impl Default for Args {
+    /// The paper's data, as with no flags.
+    fn default() -> Self {
+        #[derive(clap::Parser)]
+        struct Wrap {
+            #[command(flatten)]
+            a: Args,
+        }
+        <Wrap as clap::Parser>::parse_from(["periods"]).a
+    }
 }
 
 fn list<R: Real>(flag: &str, s: &str) -> Result<Vec<R>, String> {
@@ -308,7 +321,7 @@ fn run_in<R: Real>(a: &Args, orders: &[u32], h: &[MPoly<Param>]) -> Result<Strin
 pub fn run(a: &Args) -> Result<Outcome, String> {
     let orders = parse_orders(&a.orders)?;
     let n = (orders.iter().max().copied().unwrap_or(4) / 2).max(2);
-    let nf = symbolic(n).map_err(|e| e.to_string())?;
+    let nf = symbolic_fast(n).map_err(|e| e.to_string())?;
     let text = match a.precision {
         Precision::F64 => run_in::<f64>(a, &orders, &nf.h)?,
         Precision::Dd => run_in::<DD>(a, &orders, &nf.h)?,

@@ -1,7 +1,7 @@
 //! `kamnf report` (also `kamnf` with no arguments): the paper's KAM argument re-derived and
 //! checked, one verdict per step.
 
-use super::{errata, normal_form, twist};
+use super::{errata, normal_form, periods, twist};
 use crate::output::{json, latex_document, tex_text, Format};
 use crate::Outcome;
 use kamnf_birkhoff::consolidate::symbolic_fast;
@@ -156,6 +156,30 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             ))
         },
     )?;
+    s.run(
+        "the period check (Table nf-ok-table): observed orders r close to 2i",
+        || {
+            let t = kamnf_periodcheck::paper::recompute()?;
+            let r: Vec<f64> = t.rows[0].r.iter().map(|x| x.unwrap_or(f64::NAN)).collect();
+            let ok = t
+                .orders
+                .iter()
+                .zip(&r)
+                .all(|(o, x)| (x - *o as f64).abs() < 0.1);
+            let detail = t
+                .orders
+                .iter()
+                .zip(&r)
+                .map(|(o, x)| format!("r_{o} = {x:.3}"))
+                .collect::<Vec<_>>()
+                .join(", ");
+            Ok((
+                ok,
+                format!("{detail} at the smallest eps (double-double integration)"),
+                (),
+            ))
+        },
+    )?;
     let list = s.run(
         "errata: every disagreement with the printed paper, explained",
         || {
@@ -163,11 +187,24 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             let confirmed = l.iter().all(|e| !e.explanation.contains("WARNING"));
             Ok((
                 confirmed,
-                format!("{} items, each confirmed by a second route", l.len()),
+                format!("{} items, each recomputed and explained", l.len()),
                 l,
             ))
         },
     )?;
+    let periods_args = periods::Args {
+        precision: periods::Precision::Dd,
+        ..periods::Args::default()
+    };
+    let periods_text = periods::run(&periods_args)?.text;
+    let periods_json: serde_json::Value = serde_json::from_str(
+        &periods::run(&periods::Args {
+            format: Format::Json,
+            ..periods_args.clone()
+        })?
+        .text,
+    )
+    .map_err(|e| e.to_string())?;
     let ok = s.list.iter().all(|x| x.ok);
     let nf_json = normal_form::json_value(&nf, None);
     let tw_json = twist::json_value(&tw, &verdicts);
@@ -180,6 +217,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         "checks": s.list,
         "normal_form": nf_json,
         "twist": tw_json,
+        "periods": periods_json,
         "errata": list,
         "ok": ok,
         "verdict": verdict,
@@ -187,6 +225,11 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     let tex = latex_document(&latex_body(&s.list, &nf, &tw, &verdicts, &list, verdict));
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).map_err(|e| format!("--out {}: {e}", dir.display()))?;
+        let plot = dir.join("periods.svg");
+        periods::run(&periods::Args {
+            plot: Some(plot),
+            ..periods_args.clone()
+        })?;
         for (name, body) in [("report.tex", &tex), ("report.json", &json(&value))] {
             let path = dir.join(name);
             std::fs::write(&path, body)
@@ -196,7 +239,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     let text = match a.format {
         Format::Json => json(&value),
         Format::Latex => tex,
-        Format::Text => text(&s.list, &nf, &tw, &list, verdict, ok),
+        Format::Text => text(&s.list, &nf, &tw, &periods_text, &list, verdict, ok),
     };
     Ok(Outcome { text, ok })
 }
@@ -213,6 +256,7 @@ fn text(
     steps: &[Step],
     nf: &kamnf_birkhoff::NormalForm<kamnf_poly::Param>,
     tw: &kamnf_twist::prove::Twist,
+    periods_text: &str,
     list: &[kamnf_birkhoff::paper::Erratum],
     verdict: &str,
     ok: bool,
@@ -243,6 +287,8 @@ fn text(
         ));
     }
     out.push_str(&format!("{}\n", tw.proof.conclusion));
+    out.push_str("\n== Period check ==\n");
+    out.push_str(periods_text);
     out.push_str("\n== Errata ==\n");
     out.push_str(&errata::text(list));
     out.push_str(&format!("\n{} {verdict}\n", mark(ok)));

@@ -8,7 +8,6 @@ use crate::dd::DD;
 use crate::float::Real;
 use crate::nf_period::NfNumeric;
 use crate::table::{compute, Config, Table};
-use serde::Serialize;
 
 /// One printed row: 10^4 eps, T/T0, then (T^nf_{2i}/T0, r_{2i,eps}) for 2i = 4, 6, 8
 /// (r is empty in the last row).
@@ -56,19 +55,11 @@ pub const NF_OK_TABLE: [PrintedRow; 5] = [
     },
 ];
 
-/// A disagreement between the printed paper and the computation.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Disagreement {
-    /// What is compared, citing the label.
-    pub item: String,
-    pub printed: String,
-    pub computed: String,
-    /// `last-digit` (off by less than 1.5 units of the last printed place), `value`,
-    /// `r-from-printed` (an r not recomputable from the printed T columns), `r` (an r that
-    /// differs from the true observed order), `formula`.
-    pub kind: String,
-    pub explanation: String,
-}
+/// A disagreement with the printed paper: the one erratum record of kamnf. Kinds used here:
+/// `last-digit` (off by less than 1.5 units of the last printed place), `value`,
+/// `r-from-printed` (an r not recomputable from the printed T columns), `r` (an r that
+/// differs from the true observed order), `formula`.
+pub use kamnf_birkhoff::paper::Erratum as Disagreement;
 
 fn decimals(s: &str) -> usize {
     s.split_once('.').map(|(_, f)| f.len()).unwrap_or(0)
@@ -182,7 +173,7 @@ pub fn compare(t: &Table<DD>) -> Result<Vec<Disagreement>, String> {
 /// `kamnf_birkhoff::symbolic`).
 pub fn recompute() -> Result<Table<DD>, String> {
     let cfg = Config::<DD>::paper();
-    let nf = kamnf_birkhoff::symbolic(4).map_err(|e| e.to_string())?;
+    let nf = kamnf_birkhoff::consolidate::symbolic_fast(4).map_err(|e| e.to_string())?;
     let num = NfNumeric::from_symbolic(&nf.h, cfg.f1, cfg.f2, cfg.mu)?;
     compute(&cfg, &num, |_, _| {})
 }
