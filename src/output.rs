@@ -39,10 +39,23 @@ pub fn tex_text(s: &str) -> String {
     o
 }
 
+/// Like [`tex_text`], with a line break allowed after every operator and comma, for long
+/// formulas quoted as text.
+pub fn tex_breakable(s: &str) -> String {
+    let mut o = String::new();
+    for ch in s.chars() {
+        o.push_str(&tex_text(&ch.to_string()));
+        if matches!(ch, '+' | '-' | '*' | ',' | '(' | '/') {
+            o.push_str("\\allowbreak{}");
+        }
+    }
+    o
+}
+
 /// A standalone document around `body`; every LaTeX output of kamnf goes through here, so
 /// that one preamble compiles them all.
 pub fn latex_document(body: &str) -> String {
     format!(
-        "\\documentclass{{article}}\n\\usepackage{{amsmath}}\n\\usepackage[margin=2cm]{{geometry}}\n\\allowdisplaybreaks\n\\sloppy\n\\begin{{document}}\n{body}\n\\end{{document}}\n"
+        "\\documentclass{{article}}\n\\usepackage{{amsmath,amssymb}}\n\\usepackage[margin=2cm]{{geometry}}\n\\allowdisplaybreaks\n\\sloppy\n\\begin{{document}}\n{body}\n\\end{{document}}\n"
     )
 }

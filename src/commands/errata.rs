@@ -1,7 +1,7 @@
 //! `kamnf errata`: every disagreement between the engine and the printed paper, each
 //! recomputed when the command runs.
 
-use crate::output::{json, latex_document, tex_text, Format};
+use crate::output::{json, latex_document, tex_breakable, tex_text, Format};
 use crate::Outcome;
 use kamnf_birkhoff::paper::{normal_form_errata, Erratum};
 
@@ -43,8 +43,8 @@ pub fn text(list: &[Erratum]) -> String {
             i + 1,
             e.item,
             e.kind,
-            e.printed,
-            e.computed,
+            tex_breakable(&e.printed),
+            tex_breakable(&e.computed),
             e.explanation
         ));
     }
@@ -56,11 +56,11 @@ pub fn latex_body(list: &[Erratum]) -> String {
     let mut out = String::from("\\section*{Errata}\n\\begin{enumerate}\n");
     for e in list {
         out.push_str(&format!(
-            "\\item \\textbf{{{}}} ({})\\\\\nPrinted: \\texttt{{\\detokenize{{{}}}}}\\\\\nComputed: \\texttt{{\\detokenize{{{}}}}}\\\\\n{}\n",
+            "\\item \\textbf{{{}}} ({})\\\\\nPrinted: \\texttt{{{}}}\\\\\nComputed: \\texttt{{{}}}\\\\\n{}\n",
             tex_text(&e.item),
             tex_text(&e.kind),
-            e.printed,
-            e.computed,
+            tex_breakable(&e.printed),
+            tex_breakable(&e.computed),
             tex_text(&e.explanation)
         ));
     }

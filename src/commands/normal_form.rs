@@ -264,6 +264,14 @@ fn latex_part<S: Show + Ring>(p: &MPoly<S>) -> String {
             ));
         }
     }
+    // a short part (every coefficient on one line, few terms) stays on one line
+    if lines.len() == pp.len() && pp.len() <= 3 {
+        let joined: Vec<String> = lines
+            .iter()
+            .map(|l| l.trim_start_matches('&').to_string())
+            .collect();
+        lines = vec![format!("&{}", joined.join(" "))];
+    }
     let last = lines.len() - 1;
     lines[last].push_str("\\Bigr)");
     lines[0] = format!("{} \\Bigl({}", common.show(Style::Latex), lines[0]);

@@ -2,7 +2,7 @@
 //! SO(2)-reduced motion of eq. (HamToBeNormaled), integrated numerically, against the periods
 //! of the truncated normal forms H^nf_2i of eq. (nfs) (Table nf-ok-table).
 
-use crate::output::{json, Format};
+use crate::output::{json, latex_document, Format};
 use crate::Outcome;
 use kamnf_birkhoff::consolidate::symbolic_fast;
 use kamnf_birkhoff::normal_form::MAX_ORDER;
@@ -188,7 +188,7 @@ struct Json {
 
 const CONVENTION: &str = "q = eps*q0, u = eps*p0 in eq. (HamToBeNormaled); T = period of the SO(2)-reduced motion (first return of the invariants w1..w4); T^nf_2i = 2*pi*m/|dH^nf_2i/dw1 + dH^nf_2i/dw2| at the same energy H-H(0) and momentum J = -w1+w2, m = 4(f1-f2)(f1+f2); r_2i = ln|d(eps')/d(eps)|/ln(eps'/eps) with eps' the next eps (log2 of the ratio when eps doubles), d = T^nf_2i - T";
 
-fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
+pub fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
     let params: BTreeMap<&'static str, String> = [
         ("f1", a.f1.clone()),
         ("f2", a.f2.clone()),
@@ -253,31 +253,63 @@ fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
             }
             s
         }
-        Format::Latex => {
-            let cols = "|c|".to_string() + &"cc|".repeat(t.orders.len());
-            let mut s =
-                format!("\\begin{{tabular}}{{|c{cols}}}\n\\hline\n$\\epsilon$&$T(\\epsilon)/T_0$");
-            for o in &t.orders {
-                s.push_str(&format!(
-                    "&$T^{{\\text{{nf}}}}_{{{o}}}(\\epsilon)/T_0$&$r_{{{o},\\epsilon}}$"
-                ));
-            }
-            s.push_str("\\\\\n\\hline\\hline\n");
-            for r in &t.rows {
-                s.push_str(&format!("{}&{}", full(r.eps), full(r.t / t.t0)));
-                for (k, v) in r.tnf.iter().enumerate() {
-                    s.push_str(&format!(
-                        "&{}&{}",
-                        full(*v / t.t0),
-                        r.r[k].map(|x| format!("{x:.2}")).unwrap_or_default()
-                    ));
-                }
-                s.push_str("\\\\\n");
-            }
-            s.push_str("\\hline\n\\end{tabular}\n");
-            s
-        }
+        Format::Latex => latex_document(&latex_body(t)),
     })
+}
+
+/// One table of T/T0 and one per order (T^nf/T0 and r), so that every digit fits the page.
+pub fn latex_body<R: Real>(t: &Table<R>) -> String {
+    let mut s = format!(
+        "\\section*{{Period check (Table nf-ok-table)}}\n$T_0 = 2\\pi/(f_1 - f_2) = {}$.\n\n\\begin{{center}}\\footnotesize\n\\begin{{tabular}}{{|l|l|}}\n\\hline\n$\\epsilon$ & $T(\\epsilon)/T_0$\\\\\n\\hline\n",
+        full(t.t0)
+    );
+    for r in &t.rows {
+        s.push_str(&format!(
+            "{:e} & {}\\\\\n",
+            r.eps.to_f64(),
+            full(r.t / t.t0)
+        ));
+    }
+    s.push_str("\\hline\n\\end{tabular}\n\\end{center}\n");
+    for (k, o) in t.orders.iter().enumerate() {
+        s.push_str(&format!(
+            "\\begin{{center}}\\footnotesize\n\\begin{{tabular}}{{|l|l|r|}}\n\\hline\n$\\epsilon$ & $T^{{\\text{{nf}}}}_{{{o}}}(\\epsilon)/T_0$ & $r_{{{o},\\epsilon}}$\\\\\n\\hline\n"
+        ));
+        for r in &t.rows {
+            let rr = r.r[k].map(|x| format!("{x:.3}")).unwrap_or_default();
+            s.push_str(&format!(
+                "{:e} & {} & {rr}\\\\\n",
+                r.eps.to_f64(),
+                full(r.tnf[k] / t.t0)
+            ));
+        }
+        s.push_str("\\hline\n\\end{tabular}\n\\end{center}\n");
+    }
+    s
+}
+
+/// The log-log plot of |T^nf_2i - T|/T0 against eps, as SVG.
+pub fn plot<R: Real>(t: &Table<R>) -> String {
+    let series: Vec<Series> = t
+        .orders
+        .iter()
+        .enumerate()
+        .map(|(k, &o)| Series {
+            order: o,
+            points: t
+                .rows
+                .iter()
+                .map(|r| (r.eps.to_f64(), ((r.tnf[k] - r.t) / t.t0).abs().to_f64()))
+                .collect(),
+        })
+        .collect();
+    svg(
+        &series,
+        &format!(
+            "|T^nf_2i - T|/T0 against eps ({}), dashed: slope 2i",
+            R::NAME
+        ),
+    )
 }
 
 fn run_in<R: Real>(a: &Args, orders: &[u32], h: &[MPoly<Param>]) -> Result<String, String> {
@@ -295,25 +327,7 @@ fn run_in<R: Real>(a: &Args, orders: &[u32], h: &[MPoly<Param>]) -> Result<Strin
     }
     let t = t?;
     if let Some(path) = &a.plot {
-        let series: Vec<Series> = t
-            .orders
-            .iter()
-            .enumerate()
-            .map(|(k, &o)| Series {
-                order: o,
-                points: t
-                    .rows
-                    .iter()
-                    .map(|r| (r.eps.to_f64(), ((r.tnf[k] - r.t) / t.t0).abs().to_f64()))
-                    .collect(),
-            })
-            .collect();
-        let title = format!(
-            "|T^nf_2i - T|/T0 against eps ({}), dashed: slope 2i",
-            R::NAME
-        );
-        std::fs::write(path, svg(&series, &title))
-            .map_err(|e| format!("--plot {}: {e}", path.display()))?;
+        std::fs::write(path, plot(&t)).map_err(|e| format!("--plot {}: {e}", path.display()))?;
     }
     render(a, &t)
 }

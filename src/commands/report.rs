@@ -156,7 +156,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             ))
         },
     )?;
-    s.run(
+    let table = s.run(
         "the period check (Table nf-ok-table): observed orders r close to 2i",
         || {
             let t = kamnf_periodcheck::paper::recompute()?;
@@ -176,7 +176,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             Ok((
                 ok,
                 format!("{detail} at the smallest eps (double-double integration)"),
-                (),
+                t,
             ))
         },
     )?;
@@ -196,14 +196,14 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         precision: periods::Precision::Dd,
         ..periods::Args::default()
     };
-    let periods_text = periods::run(&periods_args)?.text;
-    let periods_json: serde_json::Value = serde_json::from_str(
-        &periods::run(&periods::Args {
+    let periods_text = periods::render(&periods_args, &table)?;
+    let periods_json: serde_json::Value = serde_json::from_str(&periods::render(
+        &periods::Args {
             format: Format::Json,
             ..periods_args.clone()
-        })?
-        .text,
-    )
+        },
+        &table,
+    )?)
     .map_err(|e| e.to_string())?;
     let ok = s.list.iter().all(|x| x.ok);
     let nf_json = normal_form::json_value(&nf, None);
@@ -222,7 +222,15 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         "ok": ok,
         "verdict": verdict,
     });
-    let tex = latex_document(&latex_body(&s.list, &nf, &tw, &verdicts, &list, verdict));
+    let tex = latex_document(&latex_body(
+        &s.list,
+        &nf,
+        &tw,
+        &verdicts,
+        &periods::latex_body(&table),
+        &list,
+        verdict,
+    ));
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).map_err(|e| format!("--out {}: {e}", dir.display()))?;
         let plot = dir.join("periods.svg");
@@ -300,6 +308,7 @@ fn latex_body(
     nf: &kamnf_birkhoff::NormalForm<kamnf_poly::Param>,
     tw: &kamnf_twist::prove::Twist,
     verdicts: &[kamnf_twist::check::Verdict],
+    periods_tex: &str,
     list: &[kamnf_birkhoff::paper::Erratum],
     verdict: &str,
 ) -> String {
@@ -326,6 +335,7 @@ fn latex_body(
         verdicts,
         verdicts.iter().all(|(_, r)| r.is_ok()),
     ));
+    b.push_str(periods_tex);
     b.push_str(&errata::latex_body(list));
     b.push_str(&format!("\\section*{{Verdict}}\n{}\n", tex_text(verdict)));
     b

@@ -64,9 +64,17 @@ fn pw(name: &str, e: u32, style: Style) -> String {
     }
 }
 
+/// Terms of a long factor per printed line.
+const TERMS_PER_LINE: usize = 5;
+
 /// `content * factors * (rest) * monomial` of a polynomial in the parameters without `mu`,
 /// with the largest monomial (in f1, f2) pulled out as the paper does (`(3f1+f2) f2`).
-fn product_form(space: &Arc<ParamSpace>, p: &MPoly<Rat>, style: Style) -> (bool, String, String) {
+/// Returns the sign, the lines (a long `rest` is broken every few terms) and the monomial.
+fn product_form(
+    space: &Arc<ParamSpace>,
+    p: &MPoly<Rat>,
+    style: Style,
+) -> (bool, Vec<String>, String) {
     let n = p.vars().len();
     let lo: Vec<u32> = (0..n)
         .map(|i| p.terms().map(|(e, _)| e[i]).min().unwrap_or(0))
@@ -92,12 +100,38 @@ fn product_form(space: &Arc<ParamSpace>, p: &MPoly<Rat>, style: Style) -> (bool,
             parts.push(pw(&base, e, style));
         }
     }
+    let mut rest_lines: Vec<String> = Vec::new();
     if !f.rest.is_constant() {
-        parts.push(if f.rest.len() == 1 {
-            f.rest.show_as(style)
+        if f.rest.len() == 1 {
+            parts.push(f.rest.show_as(style));
         } else {
-            format!("({})", f.rest.show_as(style))
-        });
+            // the terms of rest, signs kept, in chunks
+            let terms: Vec<String> = f
+                .rest
+                .terms()
+                .map(|(e, c)| {
+                    MPoly::monomial(f.rest.vars(), &e, c.clone())
+                        .expect("same ring")
+                        .show_as(style)
+                })
+                .collect();
+            for (i, chunk) in terms.chunks(TERMS_PER_LINE).enumerate() {
+                let mut line = String::new();
+                for (j, t) in chunk.iter().enumerate() {
+                    let (neg, body) = match t.strip_prefix('-') {
+                        Some(b) => (true, b),
+                        None => (false, t.as_str()),
+                    };
+                    if i == 0 && j == 0 {
+                        line.push_str(if neg { "-" } else { "" });
+                    } else {
+                        line.push_str(if neg { " - " } else { " + " });
+                    }
+                    line.push_str(body);
+                }
+                rest_lines.push(line.trim_start().to_string());
+            }
+        }
     }
     let mono: Vec<String> = (0..n)
         .filter(|&i| lo[i] > 0)
@@ -114,10 +148,27 @@ fn product_form(space: &Arc<ParamSpace>, p: &MPoly<Rat>, style: Style) -> (bool,
             )
         })
         .collect();
-    if cnum != "1" || parts.is_empty() && mono.is_empty() {
+    if cnum != "1" || parts.is_empty() && rest_lines.is_empty() && mono.is_empty() {
         parts.insert(0, cnum);
     }
-    (f.content.is_negative(), parts.join(sep), mono.join(sep))
+    let head = parts.join(sep);
+    let lines = if rest_lines.is_empty() {
+        vec![head]
+    } else {
+        let k = rest_lines.len();
+        let mut v = Vec::new();
+        for (i, l) in rest_lines.into_iter().enumerate() {
+            let open = if i == 0 {
+                format!("{head}{}(", if head.is_empty() { "" } else { sep })
+            } else {
+                String::new()
+            };
+            let close = if i + 1 == k { ")" } else { "" };
+            v.push(format!("{open}{l}{close}"));
+        }
+        v
+    };
+    (f.content.is_negative(), lines, mono.join(sep))
 }
 
 /// A coefficient as a sum over powers of `mu` (the last parameter), each term factored.
@@ -159,35 +210,40 @@ pub fn collected(p: &Param, style: Style) -> Collected {
             }),
         )
         .expect("same ring");
-        let (neg, body, mono) = product_form(&space, &lowered, style);
-        let pieces: Vec<String> = [body, pw(&mu_name, j, style), mono]
+        let (neg, mut lines, mono) = product_form(&space, &lowered, style);
+        let tail: Vec<String> = [pw(&mu_name, j, style), mono]
             .into_iter()
-            .filter(|s| !s.is_empty() && s != "1")
+            .filter(|s| !s.is_empty())
             .collect();
-        terms.push((
-            neg,
-            if pieces.is_empty() {
-                "1".into()
+        if !tail.is_empty() {
+            let last = lines.last_mut().expect("a line");
+            if last == "1" {
+                *last = tail.join(sep);
             } else {
-                pieces.join(sep)
-            },
-        ));
+                last.push_str(sep);
+                last.push_str(&tail.join(sep));
+            }
+        }
+        terms.push((neg, lines));
     }
     if terms.len() == 1 {
-        let (neg, t) = terms.pop().expect("one term");
+        let (neg, lines) = terms.pop().expect("one term");
         return Collected {
             negative: neg,
-            lines: vec![t],
+            lines,
         };
     }
-    // one line per power of mu; the sign of each later line leads it
-    let first_neg = terms[0].0;
-    let mut lines = vec![terms[0].1.clone()];
-    for (neg, t) in &terms[1..] {
-        lines.push(format!("{} {t}", if *neg { "-" } else { "+" }));
-    }
-    if first_neg {
-        lines[0] = format!("-{}", lines[0]);
+    // one line per power of mu (more for long ones); the sign of each power leads its line
+    let mut lines = Vec::new();
+    for (i, (neg, t)) in terms.into_iter().enumerate() {
+        for (k, l) in t.into_iter().enumerate() {
+            lines.push(match (i, k, neg) {
+                (0, 0, true) => format!("-{l}"),
+                (_, 0, true) if i > 0 => format!("- {l}"),
+                (_, 0, false) if i > 0 => format!("+ {l}"),
+                _ => l,
+            });
+        }
     }
     Collected {
         negative: false,

@@ -1,0 +1,100 @@
+//! Every piece of LaTeX that kamnf emits compiles with pdflatex.
+//!
+//! pdflatex comes from Debian's texlive-latex-base, which `.ci/run` installs. Without it the
+//! test fails under CI (CI=true) and is skipped elsewhere, with a message saying so.
+
+use std::path::Path;
+use std::process::Command;
+
+fn kamnf(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_kamnf"))
+        .args(args)
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "kamnf {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn have_pdflatex() -> bool {
+    Command::new("pdflatex")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+fn compile(dir: &Path, name: &str, tex: &str) {
+    std::fs::write(dir.join(format!("{name}.tex")), tex).unwrap();
+    let out = Command::new("pdflatex")
+        .args([
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            &format!("{name}.tex"),
+        ])
+        .current_dir(dir)
+        .output()
+        .expect("pdflatex runs");
+    let log = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{name}.tex does not compile:\n{}",
+        &log[log.len().saturating_sub(3000)..]
+    );
+    assert!(dir.join(format!("{name}.pdf")).exists());
+    // overfull boxes wider than 20pt mean a formula runs off the page
+    for line in log.lines().filter(|l| l.starts_with("Overfull \\hbox")) {
+        let pt: f64 = line
+            .split('(')
+            .nth(1)
+            .and_then(|s| s.split("pt").next())
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(0.0);
+        assert!(pt < 20.0, "{name}.tex: {line}");
+    }
+}
+
+#[test]
+fn every_latex_output_compiles() {
+    if !have_pdflatex() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI must install pdflatex (texlive-latex-base); see .ci/run"
+        );
+        eprintln!("skipped: pdflatex is not installed (Debian: texlive-latex-base texlive-latex-recommended)");
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("kamnf-latex-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let docs = [
+        ("normal_form", kamnf(&["normal-form", "--format", "latex"])),
+        (
+            "normal_form_h12",
+            kamnf(&["normal-form", "--order", "6", "--format", "latex"]),
+        ),
+        (
+            "normal_form_at",
+            kamnf(&[
+                "normal-form",
+                "--at",
+                "f1=3,f2=1,mu=1/2",
+                "--format",
+                "latex",
+            ]),
+        ),
+        ("twist", kamnf(&["twist", "--format", "latex"])),
+        ("errata", kamnf(&["errata", "--format", "latex"])),
+        ("periods", kamnf(&["periods", "--format", "latex"])),
+        ("report", kamnf(&["report", "--format", "latex"])),
+    ];
+    for (name, tex) in &docs {
+        assert!(
+            tex.starts_with("\\documentclass"),
+            "{name} is a whole document"
+        );
+        compile(&dir, name, tex);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
