@@ -3,6 +3,18 @@
 //! true Hamiltonian eq. (HamToBeNormaled), integrated numerically, against the periods
 //! predicted by the truncated normal forms `H^nf_{2i}` of eq. (nfs) at the same energy and
 //! momentum, as in Table nf-ok-table.
+//!
+//! ```
+//! use kamnf_periodcheck::nf_period::NfNumeric;
+//! use kamnf_periodcheck::table::{compute, Config};
+//! // the paper's data in f64: f1 = sqrt(5)/2, f2 = 1, mu = 1/2, q0 = (0.5, 1), p0 = (-0.75, 0)
+//! let cfg = Config::<f64>::paper();
+//! let nf = kamnf_birkhoff::consolidate::symbolic_fast(4).unwrap();
+//! let num = NfNumeric::from_symbolic(&nf.h, cfg.f1, cfg.f2, cfg.mu).unwrap();
+//! let t = compute(&cfg, &num, |_, _| {}).unwrap();
+//! // the normal form H^nf_8 predicts the period with an error falling as eps^8
+//! assert!((t.rows[0].r[2].unwrap() - 8.0).abs() < 0.1);
+//! ```
 
 // Comparisons are written `!(a < b)` on purpose: they are false for NaN, so a NaN input is
 // refused rather than let through.
