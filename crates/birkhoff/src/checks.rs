@@ -51,7 +51,11 @@ pub fn bracket_matrix_from_definitions() -> bool {
     let v = vars();
     (0..4).all(|i| {
         (0..4).all(|j| {
-            let (Ok(a), Ok(b), Ok(mij)) = (to_qp(&MPoly::var(&v, i)), to_qp(&MPoly::var(&v, j)), to_qp(&m[i][j])) else {
+            let (Ok(a), Ok(b), Ok(mij)) = (
+                to_qp(&MPoly::var(&v, i)),
+                to_qp(&MPoly::var(&v, j)),
+                to_qp(&m[i][j]),
+            ) else {
                 return false;
             };
             mij == qp_bracket(&a, &b)
