@@ -171,7 +171,8 @@ struct JsonRow {
     t_over_t0: String,
     #[serde(rename = "Tnf_over_T0")]
     tnf_over_t0: ByOrder<String>,
-    r: ByOrder<Option<f64>>,
+    /// `r` as a decimal string like every other number (null where it is undefined).
+    r: ByOrder<Option<String>>,
     energy: String,
     momentum: String,
 }
@@ -217,7 +218,7 @@ pub fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
                             .map(|(o, v)| (*o, full(*v / t.t0)))
                             .collect(),
                     ),
-                    r: ByOrder(t.orders.iter().zip(&r.r).map(|(o, v)| (*o, *v)).collect()),
+                    r: ByOrder(t.orders.iter().zip(&r.r).map(|(o, v)| (*o, v.map(|x| format!("{x:.6}")))).collect()),
                     energy: to_sci(r.energy, R::DIGITS),
                     momentum: to_sci(r.momentum, R::DIGITS),
                 })

@@ -521,3 +521,85 @@ mod tests {
         );
     }
 }
+
+/// Serialized with its parameter space, so that it reads back on its own:
+/// `{"params": [...], "factors": ["f1 + f2", ...], "numerator": <MPoly>, "denominator": [e, ...]}`.
+impl serde::Serialize for Param {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let (params, factors): (Vec<String>, Vec<String>) = match &self.space {
+            Some(sp) => (
+                sp.vars.names().to_vec(),
+                sp.factors.iter().map(|f| f.to_cas()).collect(),
+            ),
+            None => (Vec::new(), Vec::new()),
+        };
+        let mut st = s.serialize_struct("Param", 4)?;
+        st.serialize_field("params", &params)?;
+        st.serialize_field("factors", &factors)?;
+        st.serialize_field("numerator", &self.num)?;
+        st.serialize_field("denominator", &self.den)?;
+        st.end()
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Param {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::Error as _;
+        #[derive(serde::Deserialize)]
+        struct Raw {
+            params: Vec<String>,
+            factors: Vec<String>,
+            numerator: MPoly<Rat>,
+            denominator: Vec<u32>,
+        }
+        let r = Raw::deserialize(d)?;
+        if r.params.is_empty() {
+            if !r.numerator.is_constant() || r.denominator.iter().any(|&e| e > 0) {
+                return Err(D::Error::custom(
+                    "a Param without parameters must be a rational constant",
+                ));
+            }
+            return Ok(Param::from_rat(r.numerator.constant_term()));
+        }
+        let vars = Vars::new(&r.params).map_err(D::Error::custom)?;
+        let factors = r
+            .factors
+            .iter()
+            .map(|f| crate::parse::parse_mpoly(&vars, f))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(D::Error::custom)?;
+        if r.denominator.len() != factors.len() {
+            return Err(D::Error::custom(
+                "one denominator exponent per designated factor",
+            ));
+        }
+        let space = ParamSpace::new(&r.params, factors).map_err(D::Error::custom)?;
+        let num = r.numerator.embed(space.vars()).map_err(D::Error::custom)?;
+        Ok(Param::reduce(Some(space), num, r.denominator))
+    }
+}
+
+#[cfg(test)]
+mod serde_tests {
+    use super::*;
+
+    #[test]
+    fn json_round_trip_keeps_value_and_space() {
+        let s = ParamSpace::standard();
+        let p = s
+            .param("mu")
+            .unwrap()
+            .sub(&s.param("f1").unwrap())
+            .div_factor(1, 3)
+            .mul(&Param::from_i64(7));
+        let j = serde_json::to_string(&p).unwrap();
+        let q: Param = serde_json::from_str(&j).unwrap();
+        assert_eq!(q.to_string(), p.to_string());
+        assert_eq!(q.space().unwrap().factors(), s.factors());
+        let c: Param =
+            serde_json::from_str(&serde_json::to_string(&Param::from_i64(-3)).unwrap()).unwrap();
+        assert_eq!(c, Param::from_i64(-3));
+        assert!(serde_json::from_str::<Param>(r#"{"params":["a"],"factors":["a"],"numerator":{"vars":["a"],"terms":[]},"denominator":[]}"#).is_err());
+    }
+}

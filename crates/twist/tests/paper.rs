@@ -39,9 +39,9 @@ fn engine(n: u32) -> Vec<MPoly<Rat>> {
 #[test]
 fn printed_d4_d6_d8_agree_exactly() {
     let d = engine(4);
-    for k in 0..3 {
+    for (k, dk) in d.iter().enumerate().take(3) {
         let p = printed_d(k + 2);
-        let diff = d[k].sub(&p);
+        let diff = dk.sub(&p);
         assert!(diff.is_zero(), "D{}: engine - printed = {diff}", 4 + 2 * k);
     }
 }

@@ -1,0 +1,64 @@
+//! `kamnf periods` end to end: the JSON contract and the one-line errors.
+
+use std::process::Command;
+
+fn kamnf(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_kamnf"))
+        .args(args)
+        .output()
+        .expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn json_rows_carry_every_order() {
+    let (code, out, err) = kamnf(&[
+        "periods",
+        "--orders",
+        "4,6,8,10",
+        "--eps",
+        "0.0001,0.0002",
+        "--precision",
+        "dd",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["T0"].as_str().unwrap().starts_with("53.23200015288"));
+    assert_eq!(v["precision"], "dd");
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    let keys: Vec<&String> = rows[0]["Tnf_over_T0"].as_object().unwrap().keys().collect();
+    assert_eq!(keys, ["4", "6", "8", "10"]);
+    // the r column of H^nf_10 is about 10 (in double-double: f64 cannot resolve it) (in double-double: f64 cannot resolve it)
+    let r10: f64 = rows[0]["r"]["10"].as_str().unwrap().parse().unwrap();
+    assert!((r10 - 10.0).abs() < 0.3, "{r10}");
+    assert!(!out.contains("NaN") && !out.contains("inf"));
+}
+
+#[test]
+fn bad_input_is_one_line_and_exit_2() {
+    for args in [
+        &["periods", "--f1", "1", "--f2", "2"][..],
+        &["periods", "--f1", "1", "--f2", "1"],
+        &["periods", "--f1", "abc"],
+        &["periods", "--mu", "1/0"],
+        &["periods", "--orders", "5"],
+        &["periods", "--orders", "1000"],
+        &["periods", "--eps", "0.9"],
+        &["periods", "--eps", "-0.001"],
+        &["periods", "--q0", "1"],
+        &["periods", "--precision", "quad"],
+    ] {
+        let (code, out, err) = kamnf(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("kamnf: "), "{args:?}: {err}");
+    }
+}
