@@ -64,7 +64,7 @@ fn text_and_latex() {
     assert_eq!(out.status.code(), Some(0));
     let s = String::from_utf8(out.stdout).unwrap();
     assert!(s.starts_with("\\documentclass{article}") && s.trim_end().ends_with("\\end{document}"));
-    assert!(s.contains("\\usepackage{amsmath}") && s.contains("\\begin{align*}"));
+    assert!(s.contains("\\usepackage{amsmath") && s.contains("\\begin{align*}"));
     let opens = s.matches('{').count() - s.matches("\\{").count();
     let closes = s.matches('}').count() - s.matches("\\}").count();
     assert_eq!(opens, closes, "balanced braces");

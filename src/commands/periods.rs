@@ -218,7 +218,13 @@ pub fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
                             .map(|(o, v)| (*o, full(*v / t.t0)))
                             .collect(),
                     ),
-                    r: ByOrder(t.orders.iter().zip(&r.r).map(|(o, v)| (*o, v.map(|x| format!("{x:.6}")))).collect()),
+                    r: ByOrder(
+                        t.orders
+                            .iter()
+                            .zip(&r.r)
+                            .map(|(o, v)| (*o, v.map(|x| format!("{x:.6}"))))
+                            .collect(),
+                    ),
                     energy: to_sci(r.energy, R::DIGITS),
                     momentum: to_sci(r.momentum, R::DIGITS),
                 })

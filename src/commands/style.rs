@@ -67,6 +67,29 @@ fn pw(name: &str, e: u32, style: Style) -> String {
 /// Terms of a long factor per printed line.
 const TERMS_PER_LINE: usize = 5;
 
+/// Signed terms (`-x`, `y`) joined into a sum, `per_line` terms a line; each later line
+/// starts with its sign.
+pub fn chunked_sum(terms: &[String], per_line: usize) -> Vec<String> {
+    let mut lines = Vec::new();
+    for (i, chunk) in terms.chunks(per_line.max(1)).enumerate() {
+        let mut line = String::new();
+        for (j, t) in chunk.iter().enumerate() {
+            let (neg, body) = match t.strip_prefix('-') {
+                Some(b) => (true, b),
+                None => (false, t.as_str()),
+            };
+            if i == 0 && j == 0 {
+                line.push_str(if neg { "-" } else { "" });
+            } else {
+                line.push_str(if neg { " - " } else { " + " });
+            }
+            line.push_str(body);
+        }
+        lines.push(line.trim_start().to_string());
+    }
+    lines
+}
+
 /// `content * factors * (rest) * monomial` of a polynomial in the parameters without `mu`,
 /// with the largest monomial (in f1, f2) pulled out as the paper does (`(3f1+f2) f2`).
 /// Returns the sign, the lines (a long `rest` is broken every few terms) and the monomial.
@@ -115,22 +138,7 @@ fn product_form(
                         .show_as(style)
                 })
                 .collect();
-            for (i, chunk) in terms.chunks(TERMS_PER_LINE).enumerate() {
-                let mut line = String::new();
-                for (j, t) in chunk.iter().enumerate() {
-                    let (neg, body) = match t.strip_prefix('-') {
-                        Some(b) => (true, b),
-                        None => (false, t.as_str()),
-                    };
-                    if i == 0 && j == 0 {
-                        line.push_str(if neg { "-" } else { "" });
-                    } else {
-                        line.push_str(if neg { " - " } else { " + " });
-                    }
-                    line.push_str(body);
-                }
-                rest_lines.push(line.trim_start().to_string());
-            }
+            rest_lines = chunked_sum(&terms, TERMS_PER_LINE);
         }
     }
     let mono: Vec<String> = (0..n)

@@ -161,23 +161,7 @@ fn latex_determinant(d: &Determinant) -> String {
                 .unwrap_or_default()
         })
         .collect();
-    let mut lines = Vec::new();
-    for (i, chunk) in terms.chunks(4).enumerate() {
-        let mut line = String::new();
-        for (j, t) in chunk.iter().enumerate() {
-            let (neg, body) = match t.strip_prefix('-') {
-                Some(b) => (true, b),
-                None => (false, t.as_str()),
-            };
-            if i == 0 && j == 0 {
-                line.push_str(if neg { "-" } else { "" });
-            } else {
-                line.push_str(if neg { " - " } else { " + " });
-            }
-            line.push_str(body);
-        }
-        lines.push(line);
-    }
+    let lines = super::style::chunked_sum(&terms, 4);
     format!(
         "\\begin{{align*}}\nD_{{{}}} = {pre} \\bigl(&{}\\bigr)\n\\end{{align*}}\n",
         d.index,

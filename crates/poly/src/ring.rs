@@ -36,19 +36,8 @@ pub trait Ring: Clone + PartialEq + Debug + Send + Sync + 'static {
         self.add_assign(&a.mul(b));
     }
     /// `self^e` by repeated squaring.
-    fn pow(&self, mut e: u32) -> Self {
-        let mut base = self.clone();
-        let mut acc = Self::one();
-        while e > 0 {
-            if e & 1 == 1 {
-                acc = acc.mul(&base);
-            }
-            e >>= 1;
-            if e > 0 {
-                base = base.mul(&base);
-            }
-        }
-        acc
+    fn pow(&self, e: u32) -> Self {
+        pow_by_squaring(self, e, Self::one(), |a, b| a.mul(b))
     }
     /// Product of two sorted term lists (see [`crate::mpoly::kernel`]).
     fn poly_mul(
@@ -73,4 +62,21 @@ pub trait Field: Ring {
 /// Rings that can be evaluated to `f64` (for numerical cross-checks of exact results).
 pub trait ToF64 {
     fn to_f64(&self) -> f64;
+}
+
+/// `base^e` by repeated squaring, for any associative product with unit `one`: rings,
+/// polynomials and series share it.
+pub fn pow_by_squaring<T: Clone>(base: &T, mut e: u32, one: T, mul: impl Fn(&T, &T) -> T) -> T {
+    let mut acc = one;
+    let mut base = base.clone();
+    while e > 0 {
+        if e & 1 == 1 {
+            acc = mul(&acc, &base);
+        }
+        e >>= 1;
+        if e > 0 {
+            base = mul(&base, &base);
+        }
+    }
+    acc
 }

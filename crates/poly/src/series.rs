@@ -92,19 +92,9 @@ impl<R: Ring> Series<R> {
         }
         Series { c }
     }
-    pub fn pow(&self, mut e: u32) -> Self {
-        let mut acc = Series::one(self.order());
-        let mut base = self.clone();
-        while e > 0 {
-            if e & 1 == 1 {
-                acc = acc.mul(&base);
-            }
-            e >>= 1;
-            if e > 0 {
-                base = base.mul(&base);
-            }
-        }
-        acc
+    /// `self^e` by repeated squaring.
+    pub fn pow(&self, e: u32) -> Self {
+        crate::ring::pow_by_squaring(self, e, Series::one(self.order()), |a, b| a.mul(b))
     }
     /// `self(inner(t))`, for `inner` without constant term (else the result is not a
     /// truncated series); Horner's rule.

@@ -47,19 +47,9 @@ impl From<UPoly> for Vec<Rat> {
 }
 
 /// `base^e` for a `usize` exponent (degrees are `usize`; [`Ring::pow`] takes `u32`).
-fn pow_usize(base: &Rat, mut e: usize) -> Rat {
-    let mut b = base.clone();
-    let mut acc = Rat::one();
-    while e > 0 {
-        if e & 1 == 1 {
-            acc = acc.mul(&b);
-        }
-        e >>= 1;
-        if e > 0 {
-            b = b.mul(&b);
-        }
-    }
-    acc
+fn pow_usize(base: &Rat, e: usize) -> Rat {
+    let e = u32::try_from(e).expect("a degree fits in u32");
+    crate::ring::pow_by_squaring(base, e, Rat::one(), |a, b| a.mul(b))
 }
 
 impl UPoly {

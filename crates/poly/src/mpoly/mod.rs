@@ -372,19 +372,8 @@ impl<R: Ring> MPoly<R> {
         Self::from_sorted(&self.vars, (exps, coeffs))
     }
     /// `self^e` by repeated squaring.
-    pub fn pow(&self, mut e: u32) -> Self {
-        let mut acc = Self::one(&self.vars);
-        let mut base = self.clone();
-        while e > 0 {
-            if e & 1 == 1 {
-                acc = acc.mul(&base);
-            }
-            e >>= 1;
-            if e > 0 {
-                base = base.mul(&base);
-            }
-        }
-        acc
+    pub fn pow(&self, e: u32) -> Self {
+        crate::ring::pow_by_squaring(self, e, Self::one(&self.vars), |a, b| a.mul(b))
     }
     /// Applies `f` to every coefficient, keeping the variables.
     pub fn map_coeffs<S: Ring>(&self, f: impl Fn(&R) -> S) -> MPoly<S> {
