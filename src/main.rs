@@ -33,6 +33,10 @@ enum Command {
     Twist(commands::twist::Args),
     /// Reduced periods of eq. (HamToBeNormaled) against the normal forms (Table nf-ok-table).
     Periods(commands::periods::Args),
+    /// Stability region of the Kirchhoff vehicle x_e (Th. th:KirStabCond, Th:KAMUWV).
+    Stability(commands::stability::Args),
+    /// The dissipation experiments of Section Numerics (Figs. numeric-stabustab, -transition).
+    Simulate(commands::simulate::Args),
 }
 
 /// What a subcommand returns: the text to print, and whether every check held.
@@ -65,6 +69,8 @@ fn main() -> ExitCode {
         Some(Command::Errata(a)) => commands::errata::run(&a),
         Some(Command::Twist(a)) => commands::twist::run(&a),
         Some(Command::Periods(a)) => commands::periods::run(&a),
+        Some(Command::Stability(a)) => commands::stability::run(&a),
+        Some(Command::Simulate(a)) => commands::simulate::run(&a),
         Some(Command::Report(a)) => commands::report::run(&a),
         None => commands::report::run(&commands::report::Args::default()),
     };

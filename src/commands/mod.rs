@@ -4,5 +4,7 @@ pub mod errata;
 pub mod normal_form;
 pub mod periods;
 pub mod report;
+pub mod simulate;
+pub mod stability;
 pub mod style;
 pub mod twist;

@@ -1,0 +1,225 @@
+//! The equilibria of eq. (simulatedthis) that persist from q = p = 0 at vertical momentum to
+//! nearby non-vertical momenta (Section "Transitions", sec:numericTransitions), found by
+//! Newton's method started at q = p = 0, and the spectrum of their linearisation.
+
+use crate::dissipation;
+use crate::hamiltonian::{Kirchhoff, State};
+use crate::spectrum::Cx;
+
+/// The full vector field X_H + eps R of eq. (simulatedthis).
+pub fn full_field(m: &Kirchhoff, eps: f64, x: State) -> State {
+    let a = m.vector_field(x);
+    let r = dissipation::field(m, x);
+    std::array::from_fn(|i| a[i] + eps * r[i])
+}
+
+/// Jacobian of `f` by central differences with one Richardson step (error O(h^4)).
+pub fn jacobian(f: impl Fn(State) -> State, x: State, h: f64) -> [[f64; 4]; 4] {
+    let mut j = [[0.0; 4]; 4];
+    let cd = |k: usize, h: f64| {
+        let (mut a, mut b) = (x, x);
+        a[k] += h;
+        b[k] -= h;
+        let (fa, fb) = (f(a), f(b));
+        std::array::from_fn::<f64, 4, _>(|i| (fa[i] - fb[i]) / (2.0 * h))
+    };
+    for k in 0..4 {
+        let (d1, d2) = (cd(k, h), cd(k, h / 2.0));
+        for (i, row) in j.iter_mut().enumerate() {
+            row[k] = (4.0 * d2[i] - d1[i]) / 3.0;
+        }
+    }
+    j
+}
+
+/// Solves a x = b by Gaussian elimination with partial pivoting.
+pub fn solve(mut a: [[f64; 4]; 4], mut b: [f64; 4]) -> Option<[f64; 4]> {
+    for c in 0..4 {
+        let p = (c..4).max_by(|&i, &k| a[i][c].abs().total_cmp(&a[k][c].abs()))?;
+        if a[p][c] == 0.0 || !a[p][c].is_finite() {
+            return None;
+        }
+        a.swap(c, p);
+        b.swap(c, p);
+        let pivot = a[c];
+        for r in c + 1..4 {
+            let f = a[r][c] / pivot[c];
+            for (x, y) in a[r].iter_mut().zip(&pivot).skip(c) {
+                *x -= f * y;
+            }
+            b[r] -= f * b[c];
+        }
+    }
+    let mut x = [0.0; 4];
+    for r in (0..4).rev() {
+        let s: f64 = (r + 1..4).map(|k| a[r][k] * x[k]).sum();
+        x[r] = (b[r] - s) / a[r][r];
+    }
+    Some(x)
+}
+
+/// Newton's method for X_H + eps R = 0 from `start`.
+pub fn newton(m: &Kirchhoff, eps: f64, start: State) -> Result<State, String> {
+    let mut x = start;
+    for _ in 0..50 {
+        let f = full_field(m, eps, x);
+        let norm = f.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        if norm < 1e-14 {
+            return Ok(x);
+        }
+        let j = jacobian(|y| full_field(m, eps, y), x, 1e-4);
+        let dx = solve(j, f.map(|v| -v)).ok_or("singular Jacobian in Newton's method")?;
+        for i in 0..4 {
+            x[i] += dx[i];
+        }
+        if !x.iter().all(|v| v.is_finite()) || Kirchhoff::radius(x) >= 1.0 {
+            return Err("Newton's method left the chart".into());
+        }
+    }
+    let f = full_field(m, eps, x);
+    if f.iter().all(|v| v.abs() < 1e-11) {
+        Ok(x)
+    } else {
+        Err("Newton's method did not converge".into())
+    }
+}
+
+/// Coefficients c0..c3 of det(lambda I - A) = lambda^4 + c3 lambda^3 + ... + c0
+/// (Faddeev-LeVerrier).
+pub fn char_poly(a: &[[f64; 4]; 4]) -> [f64; 4] {
+    let mut m = [[0.0; 4]; 4];
+    let mut c = [0.0; 5];
+    c[4] = 1.0;
+    for k in 1..=4 {
+        // M_k = A M_{k-1} + c_{n-k+1} I
+        let mut next = [[0.0; 4]; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                next[i][j] = (0..4).map(|l| a[i][l] * m[l][j]).sum::<f64>();
+            }
+            next[i][i] += c[5 - k];
+        }
+        m = next;
+        let am_tr: f64 = (0..4)
+            .map(|i| (0..4).map(|l| a[i][l] * m[l][i]).sum::<f64>())
+            .sum();
+        c[4 - k] = -am_tr / k as f64;
+    }
+    [c[0], c[1], c[2], c[3]]
+}
+
+/// The eigenvalues of a real 4x4 matrix: roots of the characteristic polynomial by the
+/// Aberth-Ehrlich iteration, sorted by real part.
+pub fn eigenvalues(a: &[[f64; 4]; 4]) -> [Cx; 4] {
+    let c = char_poly(a);
+    let p = |z: Cx| {
+        let mut v = Cx::new(1.0, 0.0);
+        let mut d = Cx::new(0.0, 0.0);
+        for k in (0..4).rev() {
+            d = d * z + v;
+            v = v * z + Cx::new(c[k], 0.0);
+        }
+        (v, d)
+    };
+    let scale = 1.0 + c.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let mut z: [Cx; 4] = std::array::from_fn(|k| {
+        let th = 0.4 + k as f64 * std::f64::consts::FRAC_PI_2;
+        Cx::new(scale * th.cos(), scale * th.sin())
+    });
+    for _ in 0..500 {
+        let mut delta = 0.0f64;
+        for i in 0..4 {
+            let (v, d) = p(z[i]);
+            if v.abs() == 0.0 {
+                continue;
+            }
+            let ratio = v / d;
+            let mut s = Cx::new(0.0, 0.0);
+            for (j, zj) in z.iter().enumerate() {
+                if j != i {
+                    s = s + Cx::new(1.0, 0.0) / (z[i] - *zj);
+                }
+            }
+            let w = ratio / (Cx::new(1.0, 0.0) - ratio * s);
+            z[i] = z[i] - w;
+            delta = delta.max(w.abs());
+        }
+        if delta < 1e-17 * scale {
+            break;
+        }
+    }
+    z.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    z
+}
+
+/// A persisting equilibrium and its spectrum.
+#[derive(Clone, Copy, Debug)]
+pub struct Persisting {
+    pub x: State,
+    pub spectrum: [Cx; 4],
+}
+
+/// The equilibrium persisting from q = p = 0 (Newton from the origin) and its spectrum.
+pub fn persisting(m: &Kirchhoff, eps: f64) -> Result<Persisting, String> {
+    let x = newton(m, eps, [0.0; 4])?;
+    let j = jacobian(|y| full_field(m, eps, y), x, 1e-3);
+    Ok(Persisting {
+        x,
+        spectrum: eigenvalues(&j),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Vehicle;
+    use crate::spectrum::Equilibrium;
+
+    #[test]
+    fn eigenvalues_of_a_known_matrix() {
+        // block diag of [[1, -2], [2, 1]] (1 +- 2i) and [[-3, 0], [1, 0.5]] (-3, 0.5)
+        let a = [
+            [1.0, -2.0, 0.0, 0.0],
+            [2.0, 1.0, 0.0, 0.0],
+            [0.0, 0.0, -3.0, 0.0],
+            [0.0, 0.0, 1.0, 0.5],
+        ];
+        let e = eigenvalues(&a);
+        let want = [
+            Cx::new(-3.0, 0.0),
+            Cx::new(0.5, 0.0),
+            Cx::new(1.0, -2.0),
+            Cx::new(1.0, 2.0),
+        ];
+        for (a, b) in e.iter().zip(&want) {
+            assert!((*a - *b).abs() < 1e-12, "{e:?}");
+        }
+    }
+
+    #[test]
+    fn linearisation_at_vertical_nu_has_the_redevals_spectrum() {
+        for pe in [0.5, 1.5, 2.5] {
+            let v = Vehicle::numparams();
+            let m = Kirchhoff::new(v, [0.0, 0.0, pe], 6.0);
+            let p = persisting(&m, 0.05).unwrap();
+            assert!(p.x.iter().all(|v| v.abs() < 1e-15));
+            let want = Equilibrium::new(v, 6.0, pe).unwrap().eigenvalues();
+            for b in &want {
+                let d = p
+                    .spectrum
+                    .iter()
+                    .map(|a| (*a - *b).abs())
+                    .fold(1.0, f64::min);
+                assert!(d < 1e-9, "pe {pe}: {:?} vs {want:?}", p.spectrum);
+            }
+        }
+    }
+
+    #[test]
+    fn newton_finds_the_tilted_equilibrium() {
+        let m = Kirchhoff::new(Vehicle::numparams(), [0.0025, 0.0, 1.5], 6.0);
+        let p = persisting(&m, 0.05).unwrap();
+        assert!(Kirchhoff::radius(p.x) > 1e-4);
+        assert!(m.vector_field(p.x).iter().all(|v| v.abs() < 1e-13));
+    }
+}

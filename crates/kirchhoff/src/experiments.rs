@@ -1,0 +1,595 @@
+//! The runs behind Figures numeric-stabustab and numeric-transition of Section "Numerics"
+//! (sec:numerics), at the parameter values of eq. (numparams), and the paper's qualitative
+//! findings as checked statements.
+
+use crate::classify::{region, Region};
+use crate::equilibria::persisting;
+use crate::hamiltonian::{Kirchhoff, State};
+use crate::params::Vehicle;
+use crate::spectrum::{Cx, Equilibrium};
+use crate::splitting::Splitting;
+use serde::Serialize;
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::time::Instant;
+
+/// S_e = nu^theta = 6 (eq. numparams).
+pub const SE: f64 = 6.0;
+/// The time step of Figure numeric-stabustab, "Delta t ~ .04453".
+pub const STABUSTAB_DT: f64 = 0.04453;
+/// Runs stop when r exceeds .5 (30 degrees from the vertical).
+pub const STOP_R: f64 = 0.5;
+/// Steps per period of Figure numeric-transition.
+pub const TRANSITION_STEPS_PER_PERIOD: f64 = 40.0;
+/// q1 and nu^a_1 of Figure numeric-transition.
+pub const TRANSITION_Q1: f64 = 0.0125;
+pub const TRANSITION_NU1: f64 = 0.0025;
+/// nu^a_1 of the persisting equilibria (top of Figure numeric-transition). The paper does not
+/// say; .01 (the largest nu^a_1 of Figure numeric-stabustab) gives real parts on the scale of
+/// the printed axis (-2e-6 .. 5e-6); .0025 gives the same signs, 16 times smaller.
+pub const SPECTRUM_NU1: f64 = 0.01;
+/// Periods of the paper's runs: 3e5 (gap, top of numeric-stabustab), 1.2e6 (EM, bottom;
+/// and numeric-transition).
+pub const PERIODS_GAP: f64 = 3e5;
+pub const PERIODS_EM: f64 = 1.2e6;
+pub const PERIODS_TRANSITION: f64 = 1.2e6;
+
+/// One simulation: x_e at P_e perturbed to q1, nu^a_1 (q2 = p1 = p2 = nu^a_2 = 0).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct RunSpec {
+    #[serde(rename = "Pe")]
+    pub pe: f64,
+    pub eps: f64,
+    pub q1: f64,
+    pub nu1: f64,
+    pub dt: f64,
+    pub steps: u64,
+    /// Number of regularly spaced samples of (t, r, Delta H) to keep.
+    pub samples: usize,
+}
+
+impl RunSpec {
+    /// Checks what a user can get wrong: dt > 0, r < 1, finite values.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.dt > 0.0 && self.dt.is_finite()) {
+            return Err(format!("time step {} is not positive", self.dt));
+        }
+        for (n, v) in [
+            ("P_e", self.pe),
+            ("eps", self.eps),
+            ("q1", self.q1),
+            ("nu1", self.nu1),
+        ] {
+            if !v.is_finite() {
+                return Err(format!("{n} = {v} is not a finite number"));
+            }
+        }
+        if self.q1.abs() >= 1.0 {
+            return Err(format!(
+                "initial r = |q1| = {} is outside the chart r < 1 of eq. (HamRed)",
+                self.q1.abs()
+            ));
+        }
+        Ok(())
+    }
+
+    pub fn model(&self, v: &Vehicle) -> Kirchhoff {
+        Kirchhoff::new(*v, [self.nu1, 0.0, self.pe], SE)
+    }
+}
+
+/// The result of one run.
+#[derive(Clone, Debug, Serialize)]
+pub struct RunResult {
+    pub spec: RunSpec,
+    /// (t, r, H - H(0)) at regular times.
+    #[serde(skip)]
+    pub samples: Vec<(f64, f64, f64)>,
+    pub max_r: f64,
+    /// Time at which r first exceeded [`STOP_R`], if it did.
+    pub stopped_at: Option<f64>,
+    pub steps_done: u64,
+    pub final_delta_h: f64,
+    /// max |q1 p2 - q2 p1 - L(0)| at the samples.
+    pub max_delta_l: f64,
+    pub seconds: f64,
+}
+
+/// Runs one simulation; `counter` is advanced by the steps done (for progress reports).
+pub fn run(v: &Vehicle, spec: &RunSpec, counter: &AtomicU64) -> Result<RunResult, String> {
+    spec.validate()?;
+    let model = spec.model(v);
+    let stepper = Splitting::new(model, spec.dt, spec.eps);
+    let mut x: State = [spec.q1, 0.0, 0.0, 0.0];
+    let h0 = model.energy(x);
+    let l0 = Kirchhoff::angular_momentum(x);
+    let every = (spec.steps / spec.samples.max(1) as u64).max(1);
+    let mut samples = vec![(0.0, Kirchhoff::radius(x), 0.0)];
+    let mut max_r = Kirchhoff::radius(x);
+    let mut max_dl = 0.0f64;
+    let mut stopped_at = None;
+    let start = Instant::now();
+    let mut n = 0u64;
+    let mut pending = 0u64;
+    while n < spec.steps {
+        x = stepper.step(x);
+        n += 1;
+        let r2 = x[0] * x[0] + x[1] * x[1];
+        // NaN (a flow left the chart) also fails this test
+        if r2.is_nan() || r2 > STOP_R * STOP_R {
+            if !r2.is_finite() || x.iter().any(|v| !v.is_finite()) {
+                return Err(format!(
+                    "the solution left the chart r < 1 at t = {} (P_e = {})",
+                    n as f64 * spec.dt,
+                    spec.pe
+                ));
+            }
+            max_r = max_r.max(r2.sqrt());
+            stopped_at = Some(n as f64 * spec.dt);
+            break;
+        }
+        let r = r2.sqrt();
+        if r > max_r {
+            max_r = r;
+        }
+        if n.is_multiple_of(every) {
+            let t = n as f64 * spec.dt;
+            samples.push((t, r, model.energy(x) - h0));
+            max_dl = max_dl.max((Kirchhoff::angular_momentum(x) - l0).abs());
+        }
+        pending += 1;
+        if pending == 1 << 16 {
+            counter.fetch_add(pending, Ordering::Relaxed);
+            pending = 0;
+        }
+    }
+    counter.fetch_add(pending, Ordering::Relaxed);
+    let t = n as f64 * spec.dt;
+    let dh = model.energy(x) - h0;
+    samples.push((t, Kirchhoff::radius(x), dh));
+    Ok(RunResult {
+        spec: *spec,
+        samples,
+        max_r,
+        stopped_at,
+        steps_done: n,
+        final_delta_h: dh,
+        max_delta_l: max_dl,
+        seconds: start.elapsed().as_secs_f64(),
+    })
+}
+
+/// Runs many simulations on `threads` threads (longest first), in input order.
+pub fn run_all(
+    v: &Vehicle,
+    specs: &[RunSpec],
+    threads: usize,
+    counter: &AtomicU64,
+) -> Vec<Result<RunResult, String>> {
+    let mut order: Vec<usize> = (0..specs.len()).collect();
+    order.sort_by_key(|&i| std::cmp::Reverse(specs[i].steps));
+    let next = AtomicUsize::new(0);
+    let results: Vec<std::sync::Mutex<Option<Result<RunResult, String>>>> =
+        specs.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    std::thread::scope(|s| {
+        for _ in 0..threads.max(1) {
+            s.spawn(|| loop {
+                let k = next.fetch_add(1, Ordering::Relaxed);
+                let Some(&i) = order.get(k) else { break };
+                let r = run(v, &specs[i], counter);
+                if let Ok(mut slot) = results[i].lock() {
+                    *slot = Some(r);
+                }
+            });
+        }
+    });
+    results
+        .into_iter()
+        .map(|m| {
+            m.into_inner()
+                .ok()
+                .flatten()
+                .unwrap_or_else(|| Err("a worker thread failed".into()))
+        })
+        .collect()
+}
+
+/// The period 2 pi/omega at P_e (eq. redevals, Section "Stability").
+pub fn period(v: &Vehicle, pe: f64) -> f64 {
+    Equilibrium {
+        vehicle: *v,
+        se: SE,
+        pe,
+    }
+    .period()
+}
+
+/// One labelled run of Figure numeric-stabustab.
+#[derive(Clone, Debug, Serialize)]
+pub struct Labelled {
+    /// "gap" (top, P_e = 1.5) or "em" (bottom, P_e = 0.5).
+    pub panel: String,
+    /// The divisor k of q1 = 0.05/k, nu^a_1 = 0.01/k.
+    pub k: f64,
+    pub label: String,
+}
+
+/// The runs of Figure numeric-stabustab; `fraction` = 1 is the paper's length.
+///
+/// Initial data as printed: "q1 = 0.05/r, nu^a_1 = 0.01/k"; "r" is read as k (the
+/// transition runs use q1 = 0.0125 = 0.05/4 with nu^a_1 = 0.0025 = 0.01/4).
+pub fn stabustab_specs(
+    v: &Vehicle,
+    fraction: f64,
+    dt: f64,
+    samples: usize,
+) -> Vec<(Labelled, RunSpec)> {
+    let s2 = std::f64::consts::SQRT_2;
+    let mut out = Vec::new();
+    let gap: Vec<(f64, String)> = [1.0, 1.5, 2.0, 3.0, 4.0]
+        .iter()
+        .map(|&k| (k, format!("k = {k}")))
+        .collect();
+    let em: Vec<(f64, String)> = [1, 2, 3, 6, 10]
+        .iter()
+        .map(|&j| (s2.powi(j), format!("k = sqrt2^{j}")))
+        .collect();
+    for (panel, pe, eps, periods, ks) in [
+        ("gap", 1.5, 0.05, PERIODS_GAP, gap),
+        ("em", 0.5, 0.1, PERIODS_EM, em),
+    ] {
+        let steps = (fraction * periods * period(v, pe) / dt).round().max(1.0) as u64;
+        for (k, label) in ks {
+            out.push((
+                Labelled {
+                    panel: panel.into(),
+                    k,
+                    label,
+                },
+                RunSpec {
+                    pe,
+                    eps,
+                    q1: 0.05 / k,
+                    nu1: 0.01 / k,
+                    dt,
+                    steps,
+                    samples,
+                },
+            ));
+        }
+    }
+    out
+}
+
+/// The P_e grid of the bottom of Figure numeric-transition: n points on [a, b].
+pub fn grid(a: f64, b: f64, n: usize) -> Vec<f64> {
+    if n <= 1 {
+        return vec![a];
+    }
+    (0..n)
+        .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
+        .collect()
+}
+
+/// The runs of the bottom of Figure numeric-transition: for each P_e, eps = 0 and eps = .05,
+/// q1 = .0125, nu^a_1 = .0025, 40 steps per period.
+pub fn transition_specs(v: &Vehicle, pes: &[f64], fraction: f64) -> Vec<RunSpec> {
+    let mut out = Vec::new();
+    for eps in [0.0, 0.05] {
+        for &pe in pes {
+            let dt = period(v, pe) / TRANSITION_STEPS_PER_PERIOD;
+            out.push(RunSpec {
+                pe,
+                eps,
+                q1: TRANSITION_Q1,
+                nu1: TRANSITION_NU1,
+                dt,
+                steps: (fraction * PERIODS_TRANSITION * TRANSITION_STEPS_PER_PERIOD)
+                    .round()
+                    .max(1.0) as u64,
+                samples: 2,
+            });
+        }
+    }
+    out
+}
+
+/// The spectrum of the persisting equilibrium at (P_e, eps), nu^a = (.0025, 0, P_e).
+#[derive(Clone, Debug, Serialize)]
+pub struct SpectrumPoint {
+    #[serde(rename = "Pe")]
+    pub pe: f64,
+    pub eps: f64,
+    pub equilibrium: State,
+    pub eigenvalues: [Cx; 4],
+    pub max_re: f64,
+}
+
+/// Top of Figure numeric-transition (Newton from q = p = 0). Values of P_e where Newton's
+/// method fails (at C1 the linearisation has a zero eigenvalue and the equilibrium need not
+/// persist) are returned separately with the reason.
+pub fn spectrum_sweep(
+    v: &Vehicle,
+    pes: &[f64],
+    eps: f64,
+    nu1: f64,
+) -> (Vec<SpectrumPoint>, Vec<(f64, String)>) {
+    let mut ok = Vec::new();
+    let mut failed = Vec::new();
+    for &pe in pes {
+        let m = Kirchhoff::new(*v, [nu1, 0.0, pe], SE);
+        match persisting(&m, eps) {
+            Ok(p) => ok.push(SpectrumPoint {
+                pe,
+                eps,
+                equilibrium: p.x,
+                eigenvalues: p.spectrum,
+                max_re: p.spectrum.iter().map(|z| z.re).fold(f64::MIN, f64::max),
+            }),
+            Err(e) => failed.push((pe, e)),
+        }
+    }
+    (ok, failed)
+}
+
+/// The verdict on one of the paper's statements.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Verdict {
+    Holds,
+    Fails,
+    /// The (shortened) run was too short to decide.
+    Undecided,
+}
+
+/// A checked statement.
+#[derive(Clone, Debug, Serialize)]
+pub struct Statement {
+    pub claim: String,
+    pub verdict: Verdict,
+    pub evidence: String,
+}
+
+/// Region of P_e at the numparams vehicle, and whether it is at least `margin` from C1, C2.
+pub fn interior_region(v: &Vehicle, pe: f64, margin: f64) -> Option<Region> {
+    let e = Equilibrium {
+        vehicle: *v,
+        se: SE,
+        pe,
+    };
+    let (c1, c2) = e.c1_c2()?;
+    let (p1, p2) = (c1.max(0.0).sqrt(), c2.max(0.0).sqrt());
+    if (pe.abs() - p1).abs() < margin || (pe.abs() - p2).abs() < margin {
+        return None;
+    }
+    Some(region(&e))
+}
+
+/// Statements about the top of Figure numeric-transition.
+pub fn spectrum_statements(
+    v: &Vehicle,
+    hamiltonian: &[SpectrumPoint],
+    dissipative: &[SpectrumPoint],
+) -> Vec<Statement> {
+    let margin = 0.02;
+    let pick = |pts: &[SpectrumPoint], r: Region| -> Vec<(f64, f64)> {
+        pts.iter()
+            .filter(|p| interior_region(v, p.pe, margin) == Some(r))
+            .map(|p| (p.pe, p.max_re))
+            .collect()
+    };
+    let summary = |xs: &[(f64, f64)]| {
+        let lo = xs.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+        let hi = xs.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+        format!(
+            "{} values of P_e, max Re between {lo:.3e} and {hi:.3e}",
+            xs.len()
+        )
+    };
+    let mut out = Vec::new();
+    for (r, what) in [(Region::Em, "EM-region"), (Region::Gap, "gap")] {
+        let xs = pick(hamiltonian, r);
+        let ok = !xs.is_empty() && xs.iter().all(|p| p.1.abs() < 1e-9);
+        out.push(Statement {
+            claim: format!("eps = 0: the persisting equilibria have zero real parts in the {what}"),
+            verdict: if ok { Verdict::Holds } else { Verdict::Fails },
+            evidence: summary(&xs),
+        });
+    }
+    // At P_e = 0, F_l = 0 and the persisting equilibrium has q = 0, where R vanishes to
+    // second order: the real parts are exactly 0 there, so P_e = 0 is left out.
+    let em: Vec<(f64, f64)> = pick(dissipative, Region::Em)
+        .into_iter()
+        .filter(|p| p.0 != 0.0)
+        .collect();
+    out.push(Statement {
+        claim: "eps = .05: negative real parts (all of the spectrum) in the EM-region, P_e > 0"
+            .into(),
+        verdict: if !em.is_empty() && em.iter().all(|p| p.1 < 0.0) {
+            Verdict::Holds
+        } else {
+            Verdict::Fails
+        },
+        evidence: summary(&em),
+    });
+    let gap = pick(dissipative, Region::Gap);
+    out.push(Statement {
+        claim: "eps = .05: positive real parts in the gap (dissipation-induced instability)".into(),
+        verdict: if !gap.is_empty() && gap.iter().all(|p| p.1 > 0.0) {
+            Verdict::Holds
+        } else {
+            Verdict::Fails
+        },
+        evidence: summary(&gap),
+    });
+    let un = pick(hamiltonian, Region::Unstable);
+    out.push(Statement {
+        claim: "beyond C2 the real parts are large compared with those in the gap (both eps)"
+            .into(),
+        verdict: if !un.is_empty() && un.iter().all(|p| p.1 > 1e-3) {
+            Verdict::Holds
+        } else {
+            Verdict::Fails
+        },
+        evidence: summary(&un),
+    });
+    out
+}
+
+/// Statements about Figure numeric-stabustab.
+pub fn stabustab_statements(runs: &[(Labelled, RunResult)], fraction: f64) -> Vec<Statement> {
+    let mut out = Vec::new();
+    let em: Vec<&(Labelled, RunResult)> = runs.iter().filter(|r| r.0.panel == "em").collect();
+    let gap: Vec<&(Labelled, RunResult)> = runs.iter().filter(|r| r.0.panel == "gap").collect();
+    let em_max: Vec<String> = em.iter().map(|r| format!("{:.4}", r.1.max_r)).collect();
+    let decreasing = em.windows(2).all(|w| w[1].1.max_r < w[0].1.max_r);
+    let bounded = em.iter().all(|r| r.1.stopped_at.is_none());
+    out.push(Statement {
+        claim:
+            "EM-region (P_e = .5, eps = .1): r stays small, and smaller for smaller initial data"
+                .into(),
+        verdict: if !em.is_empty() && bounded && decreasing {
+            Verdict::Holds
+        } else {
+            Verdict::Fails
+        },
+        evidence: format!(
+            "max r for k = sqrt2^(1,2,3,6,10): {} over {:.3e} time units",
+            em_max.join(", "),
+            em.first()
+                .map_or(0.0, |r| r.1.steps_done as f64 * r.1.spec.dt)
+        ),
+    });
+    let blown = gap.iter().filter(|r| r.1.stopped_at.is_some()).count();
+    let gap_max: Vec<String> = gap
+        .iter()
+        .map(|r| match r.1.stopped_at {
+            Some(t) => format!("r > .5 at t = {t:.3e}"),
+            None => format!("max r {:.4}", r.1.max_r),
+        })
+        .collect();
+    let grew = gap.iter().all(|r| r.1.max_r > 1.5 * r.1.spec.q1);
+    out.push(Statement {
+        claim: "gap (P_e = 1.5, eps = .05): large deviations (r > .5) for sufficiently long time"
+            .into(),
+        verdict: if blown > 0 {
+            Verdict::Holds
+        } else if fraction < 1.0 {
+            Verdict::Undecided
+        } else {
+            Verdict::Fails
+        },
+        evidence: format!(
+            "k = 1, 1.5, 2, 3, 4: {}; every run grew past 1.5 r(0): {grew}",
+            gap_max.join("; ")
+        ),
+    });
+    let dissipated = runs.iter().all(|r| r.1.final_delta_h < 0.0);
+    out.push(Statement {
+        claim: "energy is dissipated: H(end) < H(0) in every run".into(),
+        verdict: if dissipated {
+            Verdict::Holds
+        } else {
+            Verdict::Fails
+        },
+        evidence: runs
+            .iter()
+            .map(|r| format!("{:.2e}", r.1.final_delta_h))
+            .collect::<Vec<_>>()
+            .join(", "),
+    });
+    out
+}
+
+/// Statements about the bottom of Figure numeric-transition.
+pub fn transition_statements(v: &Vehicle, runs: &[RunResult], fraction: f64) -> Vec<Statement> {
+    let margin = 0.04;
+    let sel = |eps: f64, r: Region| -> Vec<&RunResult> {
+        runs.iter()
+            .filter(|x| x.spec.eps == eps && interior_region(v, x.spec.pe, margin) == Some(r))
+            .collect()
+    };
+    let show = |xs: &[&RunResult]| {
+        xs.iter()
+            .map(|x| format!("{:.2}:{:.3}", x.spec.pe, x.max_r))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let mut out = Vec::new();
+    let h_stable: Vec<&RunResult> = sel(0.0, Region::Em)
+        .into_iter()
+        .chain(sel(0.0, Region::Gap))
+        .collect();
+    out.push(Statement {
+        claim: "eps = 0: small max r throughout the EM-region and the gap (KAM stability)".into(),
+        verdict: if !h_stable.is_empty() && h_stable.iter().all(|x| x.stopped_at.is_none()) {
+            Verdict::Holds
+        } else {
+            Verdict::Fails
+        },
+        evidence: format!("P_e:max r  {}", show(&h_stable)),
+    });
+    let d_em = sel(0.05, Region::Em);
+    out.push(Statement {
+        claim: "eps = .05: small max r in the EM-region".into(),
+        verdict: if !d_em.is_empty() && d_em.iter().all(|x| x.stopped_at.is_none()) {
+            Verdict::Holds
+        } else {
+            Verdict::Fails
+        },
+        evidence: format!("P_e:max r  {}", show(&d_em)),
+    });
+    let d_gap = sel(0.05, Region::Gap);
+    let all_blown = !d_gap.is_empty() && d_gap.iter().all(|x| x.stopped_at.is_some());
+    out.push(Statement {
+        claim: "eps = .05: large deviations (r > .5) over the entire gap".into(),
+        verdict: if all_blown {
+            Verdict::Holds
+        } else if fraction < 1.0 {
+            Verdict::Undecided
+        } else {
+            Verdict::Fails
+        },
+        evidence: format!("P_e:max r  {}", show(&d_gap)),
+    });
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_runs_are_rejected() {
+        let good = RunSpec {
+            pe: 1.5,
+            eps: 0.05,
+            q1: 0.05,
+            nu1: 0.01,
+            dt: 0.04453,
+            steps: 10,
+            samples: 2,
+        };
+        assert!(good.validate().is_ok());
+        assert!(RunSpec { dt: 0.0, ..good }.validate().is_err());
+        assert!(RunSpec { dt: -1.0, ..good }.validate().is_err());
+        assert!(RunSpec { q1: 1.0, ..good }.validate().is_err());
+        let c = AtomicU64::new(0);
+        let r = run(&Vehicle::numparams(), &good, &c).unwrap();
+        assert_eq!(r.steps_done, 10);
+        assert_eq!(c.load(Ordering::Relaxed), 10);
+    }
+
+    #[test]
+    fn stabustab_runs_have_the_papers_lengths() {
+        let v = Vehicle::numparams();
+        let s = stabustab_specs(&v, 1.0, STABUSTAB_DT, 10);
+        assert_eq!(s.len(), 10);
+        // 3e5 periods at P_e = 1.5: t ~ 1.07e6 (the printed axis ends at 1.08e6)
+        let t_gap = s[0].1.steps as f64 * STABUSTAB_DT;
+        assert!((t_gap - 1.0687e6).abs() < 1e3, "{t_gap}");
+        // 1.2e6 periods at P_e = 0.5: t ~ 3.56e6 (axis to 3.5e6)
+        let t_em = s[9].1.steps as f64 * STABUSTAB_DT;
+        assert!((t_em - 3.56e6).abs() < 1e4, "{t_em}");
+        assert!((s[9].1.q1 - 0.05 / 32.0).abs() < 1e-15);
+    }
+}

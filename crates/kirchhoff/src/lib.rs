@@ -1,0 +1,29 @@
+//! The Kirchhoff model of a neutrally buoyant axisymmetric underwater vehicle, Section
+//! "Application to the Kirchhoff model" (sec:appl) and Section "Numerics" (sec:numerics) of
+//! Patrick, Roberts & Wulff.
+//!
+//! * [`params`]: the physical parameters, eq. (param), and F_p, F_q, F_l of eq. (Fdef);
+//! * [`spectrum`]: the eigenvalues of eq. (redevals), C1, C2 and the critical P_e;
+//! * [`classify`]: Theorem th:KirStabCond and Theorem Th:KAMUWV (twist at the vehicle);
+//! * [`dual`]: forward-mode derivatives, so every vector field is the exact gradient of the
+//!   transcribed Hamiltonian;
+//! * [`hamiltonian`]: the reduced Hamiltonian eq. (HamRed) and its splitting H0 + H1 + H2 + H3;
+//! * [`dissipation`]: the dissipation vector field R of eq. (dvf2) and its exact flow;
+//! * [`splitting`]: the exact flows of H0..H3 and the second-order composition of
+//!   Section "Splitting method" (sec:splitting);
+//! * [`equilibria`]: Newton's method for the persisting equilibria and their spectrum;
+//! * [`experiments`]: the runs behind Figures numeric-stabustab and numeric-transition;
+//! * [`svg`]: hand-written SVG plots.
+
+pub mod classify;
+pub mod dissipation;
+pub mod dual;
+pub mod equilibria;
+pub mod experiments;
+pub mod hamiltonian;
+pub mod params;
+pub mod spectrum;
+pub mod splitting;
+pub mod svg;
+
+pub use params::Vehicle;

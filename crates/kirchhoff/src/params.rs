@@ -1,0 +1,137 @@
+//! Physical parameters of the Kirchhoff model, the assumptions of eq. (param) and the
+//! combinations F_p, F_q, F_l of eq. (Fdef).
+
+use serde::Serialize;
+
+/// The vehicle: added inertia I = diag(I1, I1, I3), added mass M = diag(M1, M1, M3), mass m,
+/// distance l of the centre of mass below the centre of buoyancy, gravity g
+/// (eq. LKirchhoff).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Vehicle {
+    #[serde(rename = "I1")]
+    pub i1: f64,
+    #[serde(rename = "I3")]
+    pub i3: f64,
+    #[serde(rename = "M1")]
+    pub m1: f64,
+    #[serde(rename = "M3")]
+    pub m3: f64,
+    pub m: f64,
+    pub l: f64,
+    pub g: f64,
+}
+
+impl Vehicle {
+    /// Checks eq. (param): I1 > 0, I3 > 0, M1 > 0, M3 > 0, I1 M1 - m^2 l^2 > 0 (and that every
+    /// value is finite).
+    pub fn new(i1: f64, i3: f64, m1: f64, m3: f64, m: f64, l: f64, g: f64) -> Result<Self, String> {
+        let v = Vehicle {
+            i1,
+            i3,
+            m1,
+            m3,
+            m,
+            l,
+            g,
+        };
+        for (name, x) in [
+            ("I1", i1),
+            ("I3", i3),
+            ("M1", m1),
+            ("M3", m3),
+            ("m", m),
+            ("l", l),
+            ("g", g),
+        ] {
+            if !x.is_finite() {
+                return Err(format!("{name} = {x} is not a finite number"));
+            }
+        }
+        for (name, x) in [("I1", i1), ("I3", i3), ("M1", m1), ("M3", m3)] {
+            if x <= 0.0 {
+                return Err(format!("{name} = {x} violates eq. (param): {name} > 0"));
+            }
+        }
+        let det = v.det();
+        if det <= 0.0 || !det.is_finite() {
+            return Err(format!(
+                "I1*M1 - m^2*l^2 = {det} violates eq. (param): I1 M1 - m^2 l^2 > 0"
+            ));
+        }
+        Ok(v)
+    }
+
+    /// The parameter values of eq. (numparams): I1 = 4, M1 = 1, M3 = 1/2, m = l = g = 1.
+    /// The paper gives no I3; it does not enter the reduced dynamics (Pi3 = -nu^theta is
+    /// constant), so I3 = 1 is used.
+    pub fn numparams() -> Self {
+        Vehicle {
+            i1: 4.0,
+            i3: 1.0,
+            m1: 1.0,
+            m3: 0.5,
+            m: 1.0,
+            l: 1.0,
+            g: 1.0,
+        }
+    }
+
+    /// I1 M1 - m^2 l^2 (positive by eq. param).
+    pub fn det(&self) -> f64 {
+        self.i1 * self.m1 - self.m * self.m * self.l * self.l
+    }
+
+    /// m g l: positive for a bottom-heavy vehicle.
+    pub fn mgl(&self) -> f64 {
+        self.m * self.g * self.l
+    }
+
+    /// F_p = M1 / (I1 M1 - m^2 l^2), eq. (Fdef).
+    pub fn fp(&self) -> f64 {
+        self.m1 / self.det()
+    }
+
+    /// F_q = m g l - (nu^a_3)^2 (1/M3 - 1/M1), eq. (Fdef).
+    pub fn fq(&self, nu3: f64) -> f64 {
+        self.mgl() - nu3 * nu3 * self.added_mass_gap()
+    }
+
+    /// F_l = m l nu^a_3 / M1, eq. (Fdef).
+    pub fn fl(&self, nu3: f64) -> f64 {
+        self.m * self.l * nu3 / self.m1
+    }
+
+    /// 1/M3 - 1/M1, the coefficient of P_e^2 in eqs. (KirEMstab) and (KirSpecstab).
+    pub fn added_mass_gap(&self) -> f64 {
+        1.0 / self.m3 - 1.0 / self.m1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn param_assumptions_are_enforced() {
+        assert!(Vehicle::new(4.0, 1.0, 1.0, 0.5, 1.0, 1.0, 1.0).is_ok());
+        assert!(Vehicle::new(0.0, 1.0, 1.0, 0.5, 1.0, 1.0, 1.0).is_err());
+        assert!(Vehicle::new(4.0, -1.0, 1.0, 0.5, 1.0, 1.0, 1.0).is_err());
+        assert!(Vehicle::new(4.0, 1.0, 1.0, 0.0, 1.0, 1.0, 1.0).is_err());
+        // I1 M1 = 4 = m^2 l^2
+        let e = Vehicle::new(4.0, 1.0, 1.0, 0.5, 2.0, 1.0, 1.0).unwrap_err();
+        assert!(e.contains("I1 M1 - m^2 l^2 > 0"), "{e}");
+        assert!(Vehicle::new(4.0, 1.0, 1.0, 0.5, f64::NAN, 1.0, 1.0).is_err());
+        // top heavy (l < 0) is allowed
+        assert!(Vehicle::new(4.0, 1.0, 1.0, 0.5, 1.0, -1.0, 1.0).is_ok());
+    }
+
+    #[test]
+    fn fdef_at_numparams() {
+        let v = Vehicle::numparams();
+        assert!((v.fp() - 1.0 / 3.0).abs() < 1e-15);
+        assert_eq!(v.fq(0.0), 1.0);
+        assert_eq!(v.fq(1.5), 1.0 - 2.25);
+        assert_eq!(v.fl(1.5), 1.5);
+        assert_eq!(v.added_mass_gap(), 1.0);
+    }
+}

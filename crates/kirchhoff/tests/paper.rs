@@ -1,0 +1,137 @@
+//! The paper's statements about the Kirchhoff model, checked.
+
+use kamnf_kirchhoff::classify::{classify, region, Region, TwistDeterminants};
+use kamnf_kirchhoff::experiments::{
+    grid, run, spectrum_statements, spectrum_sweep, stabustab_specs, stabustab_statements, RunSpec,
+    Verdict, SPECTRUM_NU1, STABUSTAB_DT,
+};
+use kamnf_kirchhoff::spectrum::Equilibrium;
+use kamnf_kirchhoff::Vehicle;
+use std::sync::atomic::AtomicU64;
+
+fn at(pe: f64) -> Equilibrium {
+    Equilibrium::new(Vehicle::numparams(), 6.0, pe).unwrap()
+}
+
+/// Section "Simulations": C1 = 1, C2 = 4, and the three ranges of P_e.
+#[test]
+fn numparams_regions() {
+    let (c1, c2) = at(0.0).c1_c2().unwrap();
+    assert!((c1 - 1.0).abs() < 1e-14 && (c2 - 4.0).abs() < 1e-14);
+    for pe in grid(0.0, 0.99, 12) {
+        assert_eq!(region(&at(pe)), Region::Em, "{pe}");
+    }
+    for pe in grid(1.01, 1.99, 12) {
+        assert_eq!(region(&at(pe)), Region::Gap, "{pe}");
+    }
+    for pe in grid(2.01, 4.0, 12) {
+        assert_eq!(region(&at(pe)), Region::Unstable, "{pe}");
+    }
+}
+
+/// Th:KAMUWV: in the gap a twist determinant is non-zero (at the numparams vehicle all of
+/// D4, D6, D8 are), so x_e is stable.
+#[test]
+fn twist_holds_across_the_gap() {
+    let d = TwistDeterminants::new().unwrap();
+    for pe in grid(1.01, 1.99, 9) {
+        let c = classify(&at(pe), Some(&d));
+        let t = c.twist.expect("gap");
+        assert!(t.f1 > t.f2 && t.f2 > 0.0);
+        assert!(t.kam_stable, "P_e = {pe}");
+        assert_eq!(t.nonzero, ["D4", "D6", "D8"], "P_e = {pe}");
+    }
+    assert!(classify(&at(0.5), Some(&d)).twist.is_none());
+}
+
+/// D4 printed in step 4 of the proof of Th:KAMUWV, evaluated at the vehicle, agrees with the
+/// engine's D4 (a transcription check of the vehicle point, not of the engine).
+#[test]
+fn d4_matches_the_printed_formula_at_the_vehicle() {
+    let d = TwistDeterminants::new().unwrap();
+    let t = classify(&at(1.5), Some(&d)).twist.unwrap();
+    let (f1, f2, mu) = (t.f1, t.f2, t.mu);
+    let s = f1 + f2;
+    let printed = 128.0
+        * (f1 - f2).powi(2)
+        * s.powi(5)
+        * (-s * (f1 * f1 + 4.0 * f1 * f2 + f2 * f2) * mu
+            + (f1 * f1 + 10.0 * f1 * f2 + f2 * f2) * f1 * f2);
+    let ours = t.determinants[0].value;
+    assert!(
+        (ours - printed).abs() < 1e-9 * printed.abs(),
+        "{ours} vs {printed}"
+    );
+}
+
+/// Remark after Th:KirStabCond: EM confinement and spectral stability fail at C1 and C2
+/// with a zero eigenvalue and a collision of eigenvalues, respectively.
+#[test]
+fn eigenvalues_at_the_transitions() {
+    let z = at(1.0).eigenvalues();
+    assert!(z.iter().any(|l| l.abs() < 1e-12));
+    let w = at(2.0).redevals();
+    assert!((w[0] - w[1]).abs() < 1e-6);
+}
+
+/// Top of Figure numeric-transition: with dissipation the spectrum of the persisting
+/// equilibria has negative real parts in the EM-region and positive ones in the gap.
+#[test]
+fn spectrum_signs_of_figure_numeric_transition() {
+    let v = Vehicle::numparams();
+    let pes = grid(0.0, 2.5, 26);
+    let (h, fh) = spectrum_sweep(&v, &pes, 0.0, SPECTRUM_NU1);
+    let (d, fd) = spectrum_sweep(&v, &pes, 0.05, SPECTRUM_NU1);
+    // Newton fails only at C1 (zero eigenvalue)
+    assert!(fh.iter().chain(&fd).all(|f| f.0 == 1.0), "{fh:?} {fd:?}");
+    for s in spectrum_statements(&v, &h, &d) {
+        assert_eq!(s.verdict, Verdict::Holds, "{}: {}", s.claim, s.evidence);
+    }
+}
+
+/// Short runs: the splitting method keeps the EM-region runs small, monotone in the initial
+/// data, and dissipates energy.
+#[test]
+fn short_em_runs_are_small_and_monotone() {
+    let v = Vehicle::numparams();
+    let c = AtomicU64::new(0);
+    let frac = if cfg!(debug_assertions) { 2e-4 } else { 2e-3 };
+    let runs: Vec<_> = stabustab_specs(&v, frac, STABUSTAB_DT, 50)
+        .into_iter()
+        .map(|(l, s)| (l, run(&v, &s, &c).unwrap()))
+        .collect();
+    let st = stabustab_statements(&runs, frac);
+    assert_eq!(st[0].verdict, Verdict::Holds, "{}", st[0].evidence);
+    assert_eq!(st[1].verdict, Verdict::Undecided, "{}", st[1].evidence);
+    assert_eq!(st[2].verdict, Verdict::Holds, "{}", st[2].evidence);
+}
+
+/// Section "Stability", top of Figure numeric-stabustab, at the paper's length for the
+/// largest initial data (k = 1). DISAGREEMENT with the paper (see README): r does not reach
+/// .5; it first drops (the positive-energy mode is damped) and then grows slowly (the
+/// persisting equilibrium has Re lambda ~ 5.6e-7, an e-folding time ~ 1.8e6 > the run's
+/// 1.07e6). This test pins what we compute. About 10 s in release mode.
+#[test]
+#[cfg_attr(debug_assertions, ignore)]
+fn gap_run_at_the_papers_length_grows_slowly() {
+    let v = Vehicle::numparams();
+    let spec = stabustab_specs(&v, 1.0, STABUSTAB_DT, 1000)[0].1;
+    let r = run(&v, &spec, &AtomicU64::new(0)).unwrap();
+    let t_end = r.samples.last().unwrap().0;
+    let max_in = |a: f64, b: f64| {
+        r.samples
+            .iter()
+            .filter(|s| s.0 >= a * t_end && s.0 <= b * t_end)
+            .map(|s| s.1)
+            .fold(0.0, f64::max)
+    };
+    assert!(r.stopped_at.is_none(), "r > .5 reached (as in the paper)");
+    assert!(max_in(0.8, 1.0) > 1.2 * max_in(0.2, 0.4), "no growth");
+    // without dissipation no such growth
+    let r0 = run(&v, &RunSpec { eps: 0.0, ..spec }, &AtomicU64::new(0)).unwrap();
+    assert!(
+        r0.stopped_at.is_none() && r0.max_r < 0.2,
+        "max r = {}",
+        r0.max_r
+    );
+}

@@ -1,0 +1,511 @@
+//! `kamnf simulate`: the dissipation experiments of Section "Numerics" (sec:numerics) —
+//! Figures numeric-stabustab and numeric-transition at eq. (numparams) — or one run
+//! (crate kamnf-kirchhoff).
+
+use crate::output::{json, Format};
+use crate::Outcome;
+use kamnf_kirchhoff::experiments::{
+    self as ex, grid, period, run_all, spectrum_statements, spectrum_sweep, stabustab_specs,
+    stabustab_statements, transition_specs, transition_statements, Labelled, RunResult, RunSpec,
+    SpectrumPoint, Statement, Verdict,
+};
+use kamnf_kirchhoff::spectrum::critical;
+use kamnf_kirchhoff::svg::{figure, Panel, Series, Style};
+use kamnf_kirchhoff::Vehicle;
+use serde::Serialize;
+use std::io::{IsTerminal, Write};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::time::{Duration, Instant};
+
+/// Run length of the shortened default, as a fraction of the paper's.
+pub const SHORT_FRACTION: f64 = 0.02;
+/// P_e points of the transition runs: shortened default and --full.
+pub const SHORT_TRANSITION_POINTS: usize = 11;
+pub const FULL_TRANSITION_POINTS: usize = 51;
+/// P_e range of Figure numeric-transition.
+pub const PE_MAX: f64 = 2.5;
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum Figure {
+    #[default]
+    All,
+    Stabustab,
+    Transition,
+}
+
+#[derive(clap::Args, Clone, Debug)]
+#[command(
+    after_help = "Without --full the runs are SHORTENED (2% of the paper's lengths, 11 P_e values) so that everything finishes in well under a minute; the output says so.\n\
+With --Pe, one run is made instead of the figures.\n\n\
+Examples:\n  kamnf simulate\n  kamnf simulate --full --figure stabustab --out-dir figs\n  kamnf simulate --Pe 1.5 --eps 0.05 --q1 0.05 --nu1 0.01 --periods 2000"
+)]
+pub struct Args {
+    #[arg(long, value_enum, default_value_t = Figure::All)]
+    pub figure: Figure,
+    /// the paper's run lengths (3e5 / 1.2e6 periods) and 51 values of P_e
+    #[arg(long)]
+    pub full: bool,
+    /// run length as a fraction of the paper's (overrides the default 0.02 and --full)
+    #[arg(long)]
+    pub fraction: Option<f64>,
+    /// where numeric-stabustab.svg and numeric-transition.svg are written
+    #[arg(long, default_value = ".")]
+    pub out_dir: String,
+    /// worker threads (default: all cores)
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// time step of Figure numeric-stabustab and of a single run
+    #[arg(long, default_value_t = ex::STABUSTAB_DT, allow_hyphen_values = true)]
+    pub dt: f64,
+    /// number of P_e values of the transition runs (default 11, or 51 with --full)
+    #[arg(long)]
+    pub transition_points: Option<usize>,
+    /// number of P_e values of the spectrum (Newton) sweep
+    #[arg(long, default_value_t = 126)]
+    pub spectrum_points: usize,
+    /// samples of r(t) and Delta H(t) kept per run
+    #[arg(long, default_value_t = 1500)]
+    pub samples: usize,
+    /// single run: vertical momentum P_e
+    #[arg(long = "Pe", allow_hyphen_values = true)]
+    pub pe: Option<f64>,
+    /// single run: dissipation eps
+    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
+    pub eps: f64,
+    /// single run: initial q1 (q2 = p1 = p2 = 0)
+    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
+    pub q1: f64,
+    /// single run: nu^a_1 (nu^a_2 = 0, nu^a_3 = P_e)
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
+    pub nu1: f64,
+    /// single run: length in periods 2 pi/omega
+    #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
+    pub periods: f64,
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+/// Runs `f` while a progress bar is drawn on stderr, only when stderr is a terminal.
+fn with_progress<T>(what: &str, total: u64, counter: &AtomicU64, f: impl FnOnce() -> T) -> T {
+    if !std::io::stderr().is_terminal() {
+        return f();
+    }
+    let done = AtomicBool::new(false);
+    let start = Instant::now();
+    std::thread::scope(|s| {
+        s.spawn(|| {
+            while !done.load(Ordering::Relaxed) {
+                std::thread::sleep(Duration::from_millis(250));
+                let n = counter.load(Ordering::Relaxed);
+                let frac = (n as f64 / total.max(1) as f64).min(1.0);
+                let el = start.elapsed().as_secs_f64();
+                let width = 30;
+                let filled = (frac * width as f64) as usize;
+                let _ = write!(
+                    std::io::stderr(),
+                    "\r{what} [{}{}] {:5.1}%  {:.2e} steps/s  {el:.0}s ",
+                    "#".repeat(filled),
+                    " ".repeat(width - filled),
+                    100.0 * frac,
+                    n as f64 / el.max(1e-9)
+                );
+            }
+            let _ = writeln!(std::io::stderr());
+        });
+        let r = f();
+        done.store(true, Ordering::Relaxed);
+        r
+    })
+}
+
+#[derive(Serialize)]
+struct Timing {
+    figure: String,
+    seconds: f64,
+    steps: u64,
+    steps_per_second: f64,
+    threads: usize,
+}
+
+#[derive(Serialize)]
+struct Report {
+    shortened: bool,
+    fraction: f64,
+    statements: Vec<Statement>,
+    timings: Vec<Timing>,
+    files: Vec<String>,
+    /// P_e values where Newton's method found no persisting equilibrium.
+    newton_failures: Vec<String>,
+    stabustab: Vec<StabRun>,
+    transition: Vec<RunResult>,
+    spectrum: Vec<SpectrumPoint>,
+}
+
+#[derive(Serialize)]
+struct StabRun {
+    #[serde(flatten)]
+    label: Labelled,
+    #[serde(flatten)]
+    result: RunResult,
+}
+
+fn write_file(dir: &str, name: &str, body: &str) -> Result<String, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {dir}: {e}"))?;
+    let path = std::path::Path::new(dir).join(name);
+    std::fs::write(&path, body).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    Ok(path.display().to_string())
+}
+
+fn collect<T>(v: Vec<Result<T, String>>) -> Result<Vec<T>, String> {
+    v.into_iter().collect()
+}
+
+fn stabustab_svg(runs: &[(Labelled, RunResult)], fraction: f64) -> String {
+    let mut panels = Vec::new();
+    for (panel, title) in [
+        ("gap", "P_e = 1.5 (gap), eps = .05"),
+        ("em", "P_e = .5 (EM-region), eps = .1"),
+    ] {
+        let sel: Vec<&(Labelled, RunResult)> = runs.iter().filter(|r| r.0.panel == panel).collect();
+        let series = |f: &dyn Fn(&(f64, f64, f64)) -> f64| -> Vec<Series> {
+            sel.iter()
+                .map(|r| Series {
+                    label: r.0.label.clone(),
+                    points: r.1.samples.iter().map(|s| (s.0, f(s))).collect(),
+                    style: Style::Line,
+                })
+                .collect()
+        };
+        panels.push(Panel {
+            title: format!("r(t), {title}"),
+            xlabel: "t".into(),
+            ylabel: "r".into(),
+            series: series(&|s| s.1),
+            yrange: Some((0.0, if panel == "gap" { 0.5 } else { 0.11 })),
+            ..Default::default()
+        });
+        panels.push(Panel {
+            title: format!("H(t) - H(0), {title}"),
+            xlabel: "t".into(),
+            ylabel: "Delta H".into(),
+            series: series(&|s| s.2),
+            ..Default::default()
+        });
+    }
+    let note = if fraction < 1.0 {
+        format!(
+            " — SHORTENED to {:.3}% of the paper's run lengths",
+            100.0 * fraction
+        )
+    } else {
+        String::new()
+    };
+    figure(
+        &format!(
+            "Figure numeric-stabustab (eq. numparams, dt = {}){note}",
+            runs.first().map_or(0.0, |r| r.1.spec.dt)
+        ),
+        &panels,
+        2,
+    )
+}
+
+fn transition_svg(
+    v: &Vehicle,
+    runs: &[RunResult],
+    spec: &[(f64, Vec<SpectrumPoint>)],
+    fraction: f64,
+) -> String {
+    let mut vlines = Vec::new();
+    let mut pe_c2 = PE_MAX;
+    if let Some((c1, c2)) = critical(v, ex::SE) {
+        vlines.push((c1.sqrt(), "C1".to_string()));
+        vlines.push((c2.sqrt(), "C2".to_string()));
+        pe_c2 = c2.sqrt();
+    }
+    let re_series = |pts: &[SpectrumPoint]| -> Vec<Series> {
+        (0..4)
+            .map(|i| Series {
+                label: if i == 0 {
+                    "Re lambda_i".into()
+                } else {
+                    String::new()
+                },
+                points: pts.iter().map(|p| (p.pe, p.eigenvalues[i].re)).collect(),
+                style: Style::Dots,
+            })
+            .collect()
+    };
+    // the zoom: real parts below sqrt(C2) (cf. the two vertical scales of the paper)
+    let zoom = spec
+        .iter()
+        .flat_map(|(_, pts)| pts.iter())
+        .filter(|p| p.pe < pe_c2 - 0.03)
+        .flat_map(|p| p.eigenvalues.iter().map(|z| z.re.abs()))
+        .fold(0.0f64, f64::max)
+        .max(1e-12);
+    let mut panels = Vec::new();
+    for (eps, pts) in spec {
+        panels.push(Panel {
+            title: format!("real parts, persisting equilibria, eps = {eps}"),
+            xlabel: "P_e".into(),
+            ylabel: "Re".into(),
+            series: re_series(pts),
+            xrange: Some((0.0, PE_MAX)),
+            vlines: vlines.clone(),
+            ..Default::default()
+        });
+    }
+    for (eps, pts) in spec {
+        panels.push(Panel {
+            title: format!("zoom of the real parts, eps = {eps}"),
+            xlabel: "P_e".into(),
+            ylabel: "Re".into(),
+            series: re_series(pts),
+            xrange: Some((0.0, PE_MAX)),
+            yrange: Some((-1.2 * zoom, 1.2 * zoom)),
+            vlines: vlines.clone(),
+        });
+    }
+    for eps in [0.0, 0.05] {
+        let pts: Vec<(f64, f64)> = runs
+            .iter()
+            .filter(|r| r.spec.eps == eps)
+            .map(|r| (r.spec.pe, r.max_r))
+            .collect();
+        panels.push(Panel {
+            title: format!("max r over the run, eps = {eps}"),
+            xlabel: "P_e".into(),
+            ylabel: "max r".into(),
+            series: vec![Series {
+                label: "max r".into(),
+                points: pts,
+                style: Style::Line,
+            }],
+            xrange: Some((0.0, PE_MAX)),
+            yrange: Some((0.0, 0.55)),
+            vlines: vlines.clone(),
+        });
+    }
+    let note = if fraction < 1.0 {
+        format!(" — SHORTENED to {:.3}% of 1.2e6 periods", 100.0 * fraction)
+    } else {
+        String::new()
+    };
+    figure(
+        &format!("Figure numeric-transition (runs: q1 = .0125, nu1 = .0025, 40 steps/period; spectra: nu1 = .01){note}"),
+        &panels,
+        2,
+    )
+}
+
+fn single(a: &Args, v: &Vehicle) -> Result<Outcome, String> {
+    let pe = a.pe.unwrap_or(0.0);
+    if !(a.periods > 0.0 && a.periods.is_finite()) {
+        return Err(format!("--periods {} is not positive", a.periods));
+    }
+    let probe = RunSpec {
+        pe,
+        eps: a.eps,
+        q1: a.q1,
+        nu1: a.nu1,
+        dt: a.dt,
+        steps: 1,
+        samples: a.samples,
+    };
+    probe.validate()?;
+    let steps = (a.periods * period(v, pe) / a.dt).round().max(1.0);
+    if steps > 1e12 {
+        return Err(format!("{steps:e} steps is too many"));
+    }
+    let spec = RunSpec {
+        steps: steps as u64,
+        ..probe
+    };
+    let counter = AtomicU64::new(0);
+    let r = with_progress("run", spec.steps, &counter, || ex::run(v, &spec, &counter))?;
+    let text = match a.format {
+        Format::Json => json(&r),
+        _ => format!(
+            "One run at eq. (numparams): P_e = {pe}, eps = {}, q1 = {}, nu^a_1 = {}, dt = {}, {} periods ({} steps)\n\
+             max r = {:.6}{}\nH(end) - H(0) = {:.6e}\nmax |L - L(0)| = {:.3e} (L = q1 p2 - q2 p1; conserved only at nu^a_1 = 0)\n\
+             {:.3} s, {:.3e} steps/s\n",
+            a.eps,
+            a.q1,
+            a.nu1,
+            a.dt,
+            a.periods,
+            spec.steps,
+            r.max_r,
+            r.stopped_at
+                .map_or(String::new(), |t| format!(" (stopped: r > .5 at t = {t:.6e})")),
+            r.final_delta_h,
+            r.max_delta_l,
+            r.seconds,
+            r.steps_done as f64 / r.seconds.max(1e-9)
+        ),
+    };
+    Ok(Outcome { text, ok: true })
+}
+
+pub fn run(a: &Args) -> Result<Outcome, String> {
+    if a.format == Format::Latex {
+        return Err("--format latex is not supported by simulate (use text or json)".into());
+    }
+    if !(a.dt > 0.0 && a.dt.is_finite()) {
+        return Err(format!("--dt {} is not a positive time step", a.dt));
+    }
+    let v = Vehicle::numparams();
+    let threads = a
+        .threads
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .max(1);
+    if a.pe.is_some() {
+        return single(a, &v);
+    }
+    let fraction = a
+        .fraction
+        .unwrap_or(if a.full { 1.0 } else { SHORT_FRACTION });
+    if !(fraction > 0.0 && fraction <= 10.0) {
+        return Err(format!("--fraction {fraction} must be in (0, 10]"));
+    }
+    let shortened = fraction < 1.0;
+    let samples = a.samples.clamp(2, 1_000_000);
+    let mut statements = Vec::new();
+    let mut timings = Vec::new();
+    let mut files = Vec::new();
+    let mut stab_out = Vec::new();
+    let mut trans_out = Vec::new();
+    let mut spec_out = Vec::new();
+    let mut newton_failures = Vec::new();
+
+    if matches!(a.figure, Figure::All | Figure::Stabustab) {
+        let specs = stabustab_specs(&v, fraction, a.dt, samples);
+        let total: u64 = specs.iter().map(|s| s.1.steps).sum();
+        let counter = AtomicU64::new(0);
+        let t0 = Instant::now();
+        let plain: Vec<RunSpec> = specs.iter().map(|s| s.1).collect();
+        let res = with_progress("numeric-stabustab", total, &counter, || {
+            run_all(&v, &plain, threads, &counter)
+        });
+        let res = collect(res)?;
+        let secs = t0.elapsed().as_secs_f64();
+        let runs: Vec<(Labelled, RunResult)> = specs.into_iter().map(|s| s.0).zip(res).collect();
+        let steps: u64 = runs.iter().map(|r| r.1.steps_done).sum();
+        timings.push(Timing {
+            figure: "numeric-stabustab".into(),
+            seconds: secs,
+            steps,
+            steps_per_second: steps as f64 / secs.max(1e-9),
+            threads,
+        });
+        statements.extend(stabustab_statements(&runs, fraction));
+        files.push(write_file(
+            &a.out_dir,
+            "numeric-stabustab.svg",
+            &stabustab_svg(&runs, fraction),
+        )?);
+        stab_out = runs
+            .into_iter()
+            .map(|(label, result)| StabRun { label, result })
+            .collect();
+    }
+
+    if matches!(a.figure, Figure::All | Figure::Transition) {
+        let t0 = Instant::now();
+        let spe = grid(0.0, PE_MAX, a.spectrum_points.clamp(2, 100_000));
+        let mut spec = Vec::new();
+        for eps in [0.0, 0.05] {
+            let (pts, failed) = spectrum_sweep(&v, &spe, eps, ex::SPECTRUM_NU1);
+            for (pe, why) in failed {
+                newton_failures.push(format!("eps = {eps}, P_e = {pe}: {why}"));
+            }
+            spec.push((eps, pts));
+        }
+        statements.extend(spectrum_statements(&v, &spec[0].1, &spec[1].1));
+        let n = a.transition_points.unwrap_or(if a.full {
+            FULL_TRANSITION_POINTS
+        } else {
+            SHORT_TRANSITION_POINTS
+        });
+        let pes = grid(0.0, PE_MAX, n.clamp(2, 10_000));
+        let specs = transition_specs(&v, &pes, fraction);
+        let total: u64 = specs.iter().map(|s| s.steps).sum();
+        let counter = AtomicU64::new(0);
+        let res = with_progress("numeric-transition", total, &counter, || {
+            run_all(&v, &specs, threads, &counter)
+        });
+        let runs = collect(res)?;
+        let secs = t0.elapsed().as_secs_f64();
+        let steps: u64 = runs.iter().map(|r| r.steps_done).sum();
+        timings.push(Timing {
+            figure: "numeric-transition".into(),
+            seconds: secs,
+            steps,
+            steps_per_second: steps as f64 / secs.max(1e-9),
+            threads,
+        });
+        statements.extend(transition_statements(&v, &runs, fraction));
+        files.push(write_file(
+            &a.out_dir,
+            "numeric-transition.svg",
+            &transition_svg(&v, &runs, &spec, fraction),
+        )?);
+        trans_out = runs;
+        spec_out = spec.into_iter().flat_map(|s| s.1).collect();
+    }
+
+    let ok = statements.iter().all(|s| s.verdict != Verdict::Fails);
+    let text = match a.format {
+        Format::Json => json(&Report {
+            shortened,
+            fraction,
+            statements,
+            timings,
+            files,
+            newton_failures,
+            stabustab: stab_out,
+            transition: trans_out,
+            spectrum: spec_out,
+        }),
+        _ => {
+            let mut o = String::new();
+            if shortened {
+                o.push_str(&format!(
+                    "SHORTENED RUN: {:.3}% of the paper's run lengths{} (pass --full for the paper's 3e5 / 1.2e6 periods).\n\
+                     Statements that need the full length are reported as undecided.\n\n",
+                    100.0 * fraction,
+                    if a.full { "" } else { ", fewer P_e values" }
+                ));
+            } else {
+                o.push_str("Run lengths of the paper (Section Numerics).\n\n");
+            }
+            o.push_str("Findings of Section Numerics, checked:\n");
+            for s in &statements {
+                let tag = match s.verdict {
+                    Verdict::Holds => "holds",
+                    Verdict::Fails => "FAILS",
+                    Verdict::Undecided => "undecided",
+                };
+                o.push_str(&format!("[{tag}] {}\n    {}\n", s.claim, s.evidence));
+            }
+            for f in &newton_failures {
+                o.push_str(&format!(
+                    "no persisting equilibrium (skipped in the spectrum): {f}\n"
+                ));
+            }
+            o.push_str("\nTimings:\n");
+            for t in &timings {
+                o.push_str(&format!(
+                    "  {}: {:.1} s, {} steps, {:.3e} steps/s on {} thread(s)\n",
+                    t.figure, t.seconds, t.steps, t.steps_per_second, t.threads
+                ));
+            }
+            for f in &files {
+                o.push_str(&format!("wrote {f}\n"));
+            }
+            o
+        }
+    };
+    Ok(Outcome { text, ok })
+}

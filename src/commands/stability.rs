@@ -1,0 +1,303 @@
+//! `kamnf stability`: classify the relative equilibrium x_e of the Kirchhoff model by Theorem
+//! th:KirStabCond and Theorem Th:KAMUWV (crate kamnf-kirchhoff).
+
+use crate::output::{json, Format};
+use crate::Outcome;
+use kamnf_kirchhoff::classify::{classify, Classification, Region, TwistDeterminants};
+use kamnf_kirchhoff::experiments::grid;
+use kamnf_kirchhoff::spectrum::{critical, Equilibrium};
+use kamnf_kirchhoff::svg::{figure, Panel, Series, Style};
+use kamnf_kirchhoff::Vehicle;
+use serde::Serialize;
+
+#[derive(clap::Args, Clone, Debug)]
+#[command(
+    after_help = "Defaults are the values of eq. (numparams) (I3, which the paper does not give and which does not enter, is 1).\n\n\
+Examples:\n  kamnf stability --Pe 1.5\n  kamnf stability --I1 4 --I3 1 --M1 1 --M3 0.5 --m 1 --l 1 --g 1 --Se 6 --Pe 0.5 --format json\n  kamnf stability --sweep-Pe 0:2.5:26 --plot regions.svg"
+)]
+pub struct Args {
+    #[arg(long = "I1", default_value_t = 4.0, allow_hyphen_values = true)]
+    pub i1: f64,
+    #[arg(long = "I3", default_value_t = 1.0, allow_hyphen_values = true)]
+    pub i3: f64,
+    #[arg(long = "M1", default_value_t = 1.0, allow_hyphen_values = true)]
+    pub m1: f64,
+    #[arg(long = "M3", default_value_t = 0.5, allow_hyphen_values = true)]
+    pub m3: f64,
+    #[arg(long = "m", default_value_t = 1.0, allow_hyphen_values = true)]
+    pub m: f64,
+    /// distance of the centre of mass below the centre of buoyancy (l < 0: top heavy)
+    #[arg(long = "l", default_value_t = 1.0, allow_hyphen_values = true)]
+    pub l: f64,
+    #[arg(long = "g", default_value_t = 1.0, allow_hyphen_values = true)]
+    pub g: f64,
+    /// spin momentum S_e
+    #[arg(long = "Se", default_value_t = 6.0, allow_hyphen_values = true)]
+    pub se: f64,
+    /// vertical momentum P_e (required unless --sweep-Pe)
+    #[arg(long = "Pe", allow_hyphen_values = true)]
+    pub pe: Option<f64>,
+    /// a sweep over P_e: a:b:n (n points from a to b)
+    #[arg(long = "sweep-Pe", allow_hyphen_values = true)]
+    pub sweep_pe: Option<String>,
+    /// write an SVG plot of the sweep to FILE
+    #[arg(long)]
+    pub plot: Option<String>,
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+/// Parses a:b:n.
+pub fn parse_sweep(s: &str) -> Result<(f64, f64, usize), String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let bad = || format!("--sweep-Pe '{s}': expected a:b:n, e.g. 0:2.5:26");
+    if parts.len() != 3 {
+        return Err(bad());
+    }
+    let a: f64 = parts[0].trim().parse().map_err(|_| bad())?;
+    let b: f64 = parts[1].trim().parse().map_err(|_| bad())?;
+    let n: usize = parts[2].trim().parse().map_err(|_| bad())?;
+    if !a.is_finite() || !b.is_finite() || n == 0 || n > 100_000 {
+        return Err(format!(
+            "--sweep-Pe '{s}': need finite a, b and 1 <= n <= 100000"
+        ));
+    }
+    Ok((a, b, n))
+}
+
+#[derive(Serialize)]
+struct One<'a> {
+    parameters: &'a Vehicle,
+    #[serde(rename = "Se")]
+    se: f64,
+    #[serde(rename = "Pe")]
+    pe: f64,
+    #[serde(flatten)]
+    c: &'a Classification,
+}
+
+#[derive(Serialize)]
+struct Sweep<'a> {
+    parameters: &'a Vehicle,
+    #[serde(rename = "Se")]
+    se: f64,
+    #[serde(rename = "C1")]
+    c1: Option<f64>,
+    #[serde(rename = "C2")]
+    c2: Option<f64>,
+    sweep: Vec<One<'a>>,
+}
+
+fn text(c: &Classification, pe: f64, se: f64) -> String {
+    let mut o = format!(
+        "Relative equilibrium x_e with P_e = {pe}, S_e = {se}\nregion: {} ({})\n",
+        c.region.name(),
+        c.meaning
+    );
+    o.push_str(&format!(
+        "F_p = {:.12}, F_q = {:.12}, F_l = {:.12}  (eq. Fdef)\nF_p^2 S_e^2 + 4 F_p F_q = {:.12}  (eq. KirSpecstab2)\n",
+        c.fp, c.fq, c.fl, c.discriminant
+    ));
+    o.push_str("eigenvalues (eq. redevals and conjugates):");
+    for z in &c.eigenvalues {
+        o.push_str(&format!(" {:+.12}{:+.12}i", z.re, z.im));
+    }
+    o.push('\n');
+    let show = |x: Option<f64>| x.map_or("none (M1 = M3)".to_string(), |v| format!("{v:.12}"));
+    o.push_str(&format!(
+        "C1 = {}, C2 = {}  (EM for P_e^2 < C1, spectrally stable for P_e^2 < C2 when M1 > M3)\n",
+        show(c.c1),
+        show(c.c2)
+    ));
+    o.push_str(&format!(
+        "critical P_e: sqrt(C1) = {}, sqrt(C2) = {}\n",
+        c.pe_c1.map_or("none".into(), |v| format!("{v:.12}")),
+        c.pe_c2.map_or("none".into(), |v| format!("{v:.12}"))
+    ));
+    match &c.twist {
+        Some(t) => {
+            o.push_str(&format!(
+                "twist (Th:KAMUWV): f1 = {:.12}, f2 = {:.12}, mu = {:.12}  [{}]\n",
+                t.f1, t.f2, t.mu, t.scaling
+            ));
+            for d in &t.determinants {
+                o.push_str(&format!(
+                    "  {} = {:.6e}  ({})\n",
+                    d.name,
+                    d.value,
+                    if d.nonzero {
+                        "non-zero"
+                    } else {
+                        "zero to rounding"
+                    }
+                ));
+            }
+            o.push_str(&format!(
+                "  non-zero: {}; {}\n",
+                if t.nonzero.is_empty() {
+                    "none".to_string()
+                } else {
+                    t.nonzero.join(", ")
+                },
+                if t.kam_stable {
+                    "stable by the Arnold stability theorem (Th:KAMUWV)"
+                } else {
+                    "the twist condition fails through D8"
+                }
+            ));
+        }
+        None if c.region == Region::Gap => o.push_str("twist: not evaluated\n"),
+        None => {}
+    }
+    o
+}
+
+fn plot(pts: &[(f64, Classification)], v: &Vehicle, se: f64) -> String {
+    let mut regions = Vec::new();
+    for (r, y) in [
+        (Region::Em, 0.0),
+        (Region::Gap, 1.0),
+        (Region::Unstable, 2.0),
+        (Region::BoundaryC1, 0.5),
+        (Region::BoundaryC2, 1.5),
+    ] {
+        let p: Vec<(f64, f64)> = pts
+            .iter()
+            .filter(|x| x.1.region == r)
+            .map(|x| (x.0, y))
+            .collect();
+        if !p.is_empty() {
+            regions.push(Series {
+                label: r.name().into(),
+                points: p,
+                style: Style::Dots,
+            });
+        }
+    }
+    let mut vlines = Vec::new();
+    if let Some((c1, c2)) = critical(v, se) {
+        for (c, n) in [(c1, "sqrt C1"), (c2, "sqrt C2")] {
+            if c >= 0.0 {
+                vlines.push((c.sqrt(), n.to_string()));
+            }
+        }
+    }
+    let xr = pts
+        .first()
+        .zip(pts.last())
+        .map(|(a, b)| (a.0.min(b.0), a.0.max(b.0)))
+        .filter(|r| r.1 > r.0);
+    let top = Panel {
+        title: "region (0 em, 1 gap, 2 unstable)".into(),
+        xlabel: "P_e".into(),
+        ylabel: "region".into(),
+        series: regions,
+        xrange: xr,
+        yrange: Some((-0.3, 2.3)),
+        vlines: vlines.clone(),
+    };
+    let eig = |f: &dyn Fn(&Classification) -> f64, label: &str| Series {
+        label: label.into(),
+        points: pts.iter().map(|x| (x.0, f(&x.1))).collect(),
+        style: Style::Line,
+    };
+    let bottom = Panel {
+        title: "spectrum at q = p = 0, eq. (redevals)".into(),
+        xlabel: "P_e".into(),
+        ylabel: "Re, Im".into(),
+        series: vec![
+            eig(&|c| c.eigenvalues[0].re, "Re lambda+"),
+            eig(&|c| c.eigenvalues[0].im, "Im lambda+"),
+            eig(&|c| c.eigenvalues[1].im, "Im lambda-"),
+        ],
+        xrange: xr,
+        yrange: None,
+        vlines,
+    };
+    figure(
+        &format!("Stability regions of x_e (Th. th:KirStabCond), S_e = {se}"),
+        &[top, bottom],
+        1,
+    )
+}
+
+pub fn run(a: &Args) -> Result<Outcome, String> {
+    if a.format == Format::Latex {
+        return Err("--format latex is not supported by stability (use text or json)".into());
+    }
+    let v = Vehicle::new(a.i1, a.i3, a.m1, a.m3, a.m, a.l, a.g)?;
+    let dets = TwistDeterminants::new()?;
+    if let Some(s) = &a.sweep_pe {
+        let (lo, hi, n) = parse_sweep(s)?;
+        let mut pts = Vec::new();
+        for pe in grid(lo, hi, n) {
+            let e = Equilibrium::new(v, a.se, pe)?;
+            pts.push((pe, classify(&e, Some(&dets))));
+        }
+        if let Some(file) = &a.plot {
+            std::fs::write(file, plot(&pts, &v, a.se))
+                .map_err(|e| format!("cannot write {file}: {e}"))?;
+        }
+        let cc = critical(&v, a.se);
+        let text = match a.format {
+            Format::Json => json(&Sweep {
+                parameters: &v,
+                se: a.se,
+                c1: cc.map(|c| c.0),
+                c2: cc.map(|c| c.1),
+                sweep: pts
+                    .iter()
+                    .map(|(pe, c)| One {
+                        parameters: &v,
+                        se: a.se,
+                        pe: *pe,
+                        c,
+                    })
+                    .collect(),
+            }),
+            _ => {
+                let mut o = format!(
+                    "Sweep of P_e over {lo}..{hi} ({n} points), S_e = {}; C1 = {}, C2 = {}\n{:>14}  {:<12} {:>16}  twist\n",
+                    a.se,
+                    cc.map_or("none".into(), |c| format!("{:.12}", c.0)),
+                    cc.map_or("none".into(), |c| format!("{:.12}", c.1)),
+                    "P_e",
+                    "region",
+                    "max Re lambda"
+                );
+                for (pe, c) in &pts {
+                    let re = c.eigenvalues.iter().map(|z| z.re).fold(f64::MIN, f64::max);
+                    let tw = c.twist.as_ref().map_or(String::new(), |t| {
+                        format!("non-zero: {}", t.nonzero.join(" "))
+                    });
+                    o.push_str(&format!(
+                        "{pe:>14.6}  {:<12} {re:>16.6e}  {tw}\n",
+                        c.region.name()
+                    ));
+                }
+                if let Some(f) = &a.plot {
+                    o.push_str(&format!("plot written to {f}\n"));
+                }
+                o
+            }
+        };
+        return Ok(Outcome { text, ok: true });
+    }
+    if a.plot.is_some() {
+        return Err("--plot needs --sweep-Pe a:b:n".into());
+    }
+    let pe =
+        a.pe.ok_or("give --Pe (vertical momentum) or --sweep-Pe a:b:n")?;
+    let e = Equilibrium::new(v, a.se, pe)?;
+    let c = classify(&e, Some(&dets));
+    let text = match a.format {
+        Format::Json => json(&One {
+            parameters: &v,
+            se: a.se,
+            pe,
+            c: &c,
+        }),
+        _ => text(&c, pe, a.se),
+    };
+    Ok(Outcome { text, ok: true })
+}

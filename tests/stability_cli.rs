@@ -1,0 +1,126 @@
+//! `kamnf stability` and `kamnf simulate` end to end: JSON keys, the regions at eq.
+//! (numparams), and the one-line exit-2 errors.
+
+use std::process::Command;
+
+fn kamnf(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_kamnf"))
+        .args(args)
+        .output()
+        .expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+const NUMPARAMS: [&str; 16] = [
+    "--I1", "4", "--I3", "1", "--M1", "1", "--M3", "0.5", "--m", "1", "--l", "1", "--g", "1",
+    "--Se", "6",
+];
+
+fn stability_json(pe: &str) -> serde_json::Value {
+    let mut args = vec!["stability"];
+    args.extend(NUMPARAMS);
+    args.extend(["--Pe", pe, "--format", "json"]);
+    let (code, out, err) = kamnf(&args);
+    assert_eq!(code, 0, "{err}");
+    serde_json::from_str(&out).unwrap()
+}
+
+#[test]
+fn json_keys_and_regions_at_numparams() {
+    let em = stability_json("0.5");
+    for k in ["region", "C1", "C2", "eigenvalues", "twist"] {
+        assert!(em.get(k).is_some(), "missing {k}");
+    }
+    assert_eq!(em["region"], "em");
+    assert_eq!(em["C1"].as_f64().unwrap(), 1.0);
+    assert!((em["C2"].as_f64().unwrap() - 4.0).abs() < 1e-12);
+    assert_eq!(em["eigenvalues"].as_array().unwrap().len(), 4);
+    assert!(em["twist"].is_null());
+
+    let gap = stability_json("1.5");
+    assert_eq!(gap["region"], "gap");
+    let t = &gap["twist"];
+    assert_eq!(t["kam_stable"], true);
+    assert_eq!(t["nonzero"], serde_json::json!(["D4", "D6", "D8"]));
+    assert!(t["f1"].as_f64().unwrap() > t["f2"].as_f64().unwrap());
+    assert!((t["mu"].as_f64().unwrap() + 1.0 / 6.0).abs() < 1e-15);
+
+    assert_eq!(stability_json("2.5")["region"], "unstable");
+}
+
+#[test]
+fn sweep_prints_regions_and_plots() {
+    let dir = std::env::temp_dir().join(format!("kamnf-stability-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("regions.svg");
+    let (code, out, err) = kamnf(&[
+        "stability",
+        "--sweep-Pe",
+        "0:2.5:6",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    for r in ["em", "boundary-C1", "gap", "boundary-C2", "unstable"] {
+        assert!(out.contains(r), "{r} missing:\n{out}");
+    }
+    let s = std::fs::read_to_string(&svg).unwrap();
+    assert!(s.starts_with("<svg") && s.contains("sqrt C1"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+fn one_line_error(args: &[&str], needle: &str) {
+    let (code, out, err) = kamnf(args);
+    assert_eq!(code, 2, "{args:?}: {out}{err}");
+    assert!(out.is_empty());
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains(needle), "{args:?}: {err}");
+}
+
+#[test]
+fn bad_input_is_a_one_line_error_with_exit_code_2() {
+    // eq. (param)
+    one_line_error(&["stability", "--I1", "0", "--Pe", "1"], "eq. (param)");
+    one_line_error(&["stability", "--M3", "-1", "--Pe", "1"], "eq. (param)");
+    one_line_error(
+        &["stability", "--m", "3", "--Pe", "1"],
+        "I1 M1 - m^2 l^2 > 0",
+    );
+    one_line_error(&["stability"], "--Pe");
+    one_line_error(&["stability", "--sweep-Pe", "0:1"], "a:b:n");
+    // outside the chart, non-positive time step
+    one_line_error(
+        &["simulate", "--Pe", "0.5", "--q1", "1"],
+        "outside the chart",
+    );
+    one_line_error(
+        &["simulate", "--Pe", "0.5", "--q1", "-1.5"],
+        "outside the chart",
+    );
+    one_line_error(&["simulate", "--dt", "0"], "not a positive time step");
+    one_line_error(
+        &["simulate", "--Pe", "1.5", "--dt", "-0.1"],
+        "not a positive time step",
+    );
+}
+
+#[test]
+fn single_simulation_runs() {
+    let (code, out, err) = kamnf(&[
+        "simulate",
+        "--Pe",
+        "1.5",
+        "--periods",
+        "20",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["max_r"].as_f64().unwrap() > 0.04);
+    assert!(v["final_delta_h"].as_f64().unwrap() < 0.0);
+}
