@@ -1,18 +1,7 @@
 //! `kamnf periods` end to end: the JSON contract and the one-line errors.
 
-use std::process::Command;
-
-fn kamnf(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_kamnf"))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+mod common;
+use common::{assert_one_line_error, kamnf};
 
 #[test]
 fn json_rows_carry_every_order() {
@@ -55,10 +44,6 @@ fn bad_input_is_one_line_and_exit_2() {
         &["periods", "--q0", "1"],
         &["periods", "--precision", "quad"],
     ] {
-        let (code, out, err) = kamnf(args);
-        assert_eq!(code, 2, "{args:?}: {err}");
-        assert!(out.is_empty(), "{args:?}");
-        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
-        assert!(err.starts_with("kamnf: "), "{args:?}: {err}");
+        assert_one_line_error(args);
     }
 }

@@ -1,19 +1,8 @@
 //! `kamnf stability` and `kamnf simulate` end to end: JSON keys, the regions at eq.
 //! (numparams), and the one-line exit-2 errors.
 
-use std::process::Command;
-
-fn kamnf(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_kamnf"))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+mod common;
+use common::{assert_one_line_error, kamnf};
 
 const NUMPARAMS: [&str; 16] = [
     "--I1", "4", "--I3", "1", "--M1", "1", "--M3", "0.5", "--m", "1", "--l", "1", "--g", "1",
@@ -74,10 +63,7 @@ fn sweep_prints_regions_and_plots() {
 }
 
 fn one_line_error(args: &[&str], needle: &str) {
-    let (code, out, err) = kamnf(args);
-    assert_eq!(code, 2, "{args:?}: {out}{err}");
-    assert!(out.is_empty());
-    assert_eq!(err.lines().count(), 1, "{err}");
+    let err = assert_one_line_error(args);
     assert!(err.contains(needle), "{args:?}: {err}");
 }
 
