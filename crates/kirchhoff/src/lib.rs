@@ -14,6 +14,17 @@
 //! * [`equilibria`]: Newton's method for the persisting equilibria and their spectrum;
 //! * [`experiments`]: the runs behind Figures numeric-stabustab and numeric-transition;
 //! * [`svg`]: hand-written SVG plots.
+//!
+//! ```
+//! use kamnf_kirchhoff::classify::{region, Region};
+//! use kamnf_kirchhoff::spectrum::Equilibrium;
+//! use kamnf_kirchhoff::Vehicle;
+//! // eq. (numparams): C1 = 1 and C2 = 4, so P_e = 1.5 lies in the gap, P_e = 0.5 in the EM region
+//! let gap = Equilibrium::new(Vehicle::numparams(), 6.0, 1.5).unwrap();
+//! assert_eq!(region(&gap), Region::Gap);
+//! let em = Equilibrium::new(Vehicle::numparams(), 6.0, 0.5).unwrap();
+//! assert_eq!(region(&em), Region::Em);
+//! ```
 
 pub mod classify;
 pub mod dissipation;
