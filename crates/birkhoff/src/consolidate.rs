@@ -11,16 +11,23 @@
 //!   parameters, and each Lie step preserves the weights). So `G = 1` loses nothing, and the
 //!   powers of G are put back at the end.
 //!
-//! What is left is a normal form over Q of a polynomial in six variables (w1, w2, v3, v4, F, m)
-//! whose only division is by the integer 4 — the dense product kernel's best case. The result
-//! is converted to [`Param`] coefficients in (f1, f2, mu) once, at the end. Tests compare it
-//! with the direct computation over [`Param`] ([`crate::normal_form::normal_form`]).
+//! What is left is a normal form over Q of a polynomial in (w1, w2, v3, v4, F, m) whose only
+//! division is by the integer 4. It is even in v3, so it is built directly in the even
+//! representation of [`crate::reversible`] (w1, w2, v4, F, m; [`even_hamiltonian`]; a test
+//! checks it against [`scaled_hamiltonian`]), normalised there over integer polynomials with
+//! a common denominator ([`ZPart`]), and converted to [`Param`] coefficients in (f1, f2, mu)
+//! once, at the end ([`to_param`]). Tests compare it with the direct computation over
+//! [`Param`] ([`crate::normal_form::symbolic`]).
 
 use crate::invariants::{reduce, V3, V4, W1, W2};
-use crate::lie_series::{normalize, w_weights};
+use crate::lie_series::w_weights;
 use crate::normal_form::{w_vars, NormalForm, MAX_ORDER};
+use crate::reversible::EvenPoly;
 use crate::scalar::Params;
-use kamnf_poly::{Error, MPoly, Param, ParamSpace, Rat, Ring, Series, Vars};
+use crate::zpart::ZPart;
+use kamnf_poly::{Error, Int, MPoly, Param, ParamSpace, Rat, Ring, Series, Vars};
+
+use std::collections::BTreeMap;
 use std::sync::Arc;
 
 const F: usize = 4;
@@ -49,7 +56,8 @@ fn substitute(s: &Series<Rat>, p: &MPoly<Rat>, n: u32) -> MPoly<Rat> {
     acc
 }
 
-/// `H/F` at G = 1 in (w1, w2, v3, v4, F, m), through w-degree `n`, reduced.
+/// `H/F` at G = 1 in (w1, w2, v3, v4, F, m), through w-degree `n`, reduced (the form the
+/// general Lie series takes; [`even_hamiltonian`] is the one the fast route uses).
 pub fn scaled_hamiltonian(n: u32) -> MPoly<Rat> {
     let v = vars();
     let x = |i| MPoly::<Rat>::var(&v, i);
@@ -81,6 +89,61 @@ pub fn scaled_hamiltonian(n: u32) -> MPoly<Rat> {
     reduce(&(kinetic.scale(&r("1/2")) - pot + grav))
 }
 
+/// The variables of the even representation of [`scaled_hamiltonian`]: w1, w2, v4, F, m.
+pub fn even_vars() -> Arc<Vars> {
+    Vars::new(&["w1", "w2", "v4", "F", "m"]).expect("valid names")
+}
+
+/// Indices of F and m in [`even_vars`].
+const EF: usize = 3;
+const EM: usize = 4;
+
+/// [`scaled_hamiltonian`] in the even representation of [`crate::reversible`], built
+/// directly: with `s = w1 + w2 + v4` and `rho = 8 F^2 s`,
+/// `H/F = (w1 + w2 - v4) - lambda f(rho) + rho f(rho)^2 / 2 - 8 F^2 (4 w1 w2 - v4^2)
+/// - (F^2 - 1) s + m g(rho)`, `lambda = 4F (w2 - w1)`, f and g the series of
+/// [`crate::hamiltonian`].
+pub fn even_hamiltonian(n: u32) -> MPoly<Rat> {
+    let v = even_vars();
+    let x = |i| MPoly::<Rat>::var(&v, i);
+    let order = n as usize + 1;
+    let one = Series::<Rat>::one(order);
+    let sq = one
+        .sub(&Series::var(order))
+        .sqrt()
+        .expect("constant term 1");
+    let fs = one.add(&sq).inv().expect("constant term 2");
+    let f2t = fs.mul(&fs).mul(&Series::var(order));
+    let mut g = sq.coeffs().to_vec();
+    g[0] = Rat::zero();
+    g[1] = g[1].add(&r("1/2"));
+    let (w1, w2, v4, f, m) = (x(W1), x(W2), x(crate::reversible::V4), x(EF), x(EM));
+    let s = &w1 + &w2 + v4.clone();
+    let lambda = (&w2 - &w1).mul(&f).scale(&Rat::from(4));
+    let f2 = &f * &f;
+    let mut h = (&w1 + &w2 - v4.clone())
+        - (&w1 * &w2)
+            .scale(&Rat::from(4))
+            .sub(&(&v4 * &v4))
+            .mul(&f2)
+            .scale(&Rat::from(8))
+        - (&f2 - &MPoly::one(&v)) * s.clone();
+    // rho^k = 8^k F^(2k) s^k
+    let mut rho_k = MPoly::one(&v);
+    let rho = s.mul(&f2).scale(&Rat::from(8));
+    let half = r("1/2");
+    for (k, gk) in g.iter().enumerate() {
+        let mut c = MPoly::zero(&v);
+        if k < n as usize {
+            c = c - lambda.scale(&fs.coeffs()[k]);
+        }
+        c = c + MPoly::constant(&v, f2t.coeffs()[k].mul(&half)) + m.scale(gk);
+        h = h + &c * &rho_k;
+        rho_k = &rho_k * &rho;
+    }
+    h.truncate_weighted(&[1, 1, 1, 0, 0], n as u64)
+}
+
 /// The symbolic normal form through H_{2N}, by the consolidated route.
 pub fn symbolic_fast(n: u32) -> Result<NormalForm<Param>, Error> {
     if !(2..=MAX_ORDER).contains(&n) {
@@ -88,42 +151,101 @@ pub fn symbolic_fast(n: u32) -> Result<NormalForm<Param>, Error> {
             "order {n} is out of range 2..={MAX_ORDER}"
         )));
     }
-    let h = scaled_hamiltonian(n);
+    let h = even_hamiltonian(n);
+    let w = [1, 1, 1, 0, 0];
+    let parts: Vec<MPoly<Rat>> = (0..=n).map(|d| h.weighted_part(&w, d as u64)).collect();
     // (omega1 - omega2)/F = 4 G^2 = 4
-    let nf = normalize(&h, n, &Rat::from(4), &Rat::zero())?;
-    let space = ParamSpace::standard();
-    let wv = w_vars();
-    let mut parts = Vec::new();
-    for (d, part) in nf.h.iter().enumerate() {
-        let mut terms = Vec::new();
-        for (e, c) in part.terms() {
-            debug_assert!(e[V3] == 0 && e[V4] == 0);
-            // c w^a F^i m^j at G = 1, in H: F * c F^i (mu/F)^j G^(2d - i)
-            let (i, j) = (e[F] as i64, e[M] as i64);
-            let coeff = laurent(&space, c, 1 + i - j, 2 * d as i64 - i, j as u32);
-            terms.push((vec![e[W1], e[W2]], coeff));
-        }
-        parts.push(MPoly::from_terms(&wv, terms)?);
-    }
+    let parts: Vec<ZPart> = parts.iter().map(ZPart::from_rat).collect();
+    let (h, _) = crate::reversible::normalize(&parts, |p| p.scale_frac(1, 4));
     let p = Params::symbolic();
     Ok(NormalForm {
         order: n,
         omega1: p.omega1(),
         omega2: p.omega2(),
-        h: parts,
+        h: to_param(&h)?,
         generators: Vec::new(),
     })
 }
 
-/// `c F^a G^b mu^j` with F = f1+f2, G = f1-f2 and integer (possibly negative) a, b.
-fn laurent(space: &Arc<ParamSpace>, c: &Rat, a: i64, b: i64, j: u32) -> Param {
-    let mut p = Param::from_rat(c.clone()).mul(&space.param("mu").expect("mu").pow(j));
-    for (k, e) in [(0usize, a), (1, b)] {
-        p = if e >= 0 {
-            p.mul(&space.factor(k).pow(e as u32))
-        } else {
-            p.div_factor(k, (-e) as u32)
-        };
+/// `(exponent of F, exponent of m, coefficient)` of one term at G = 1.
+type Term<'a> = (i64, i64, &'a Int);
+
+/// The normal form parts at G = 1 (polynomials in w1, w2, F, m of the even representation)
+/// as [`Param`] polynomials in (w1, w2): the term `c w^a F^i m^j` of part d is
+/// `c F^(1+i-j) G^(2d-i) mu^j` in H. Each coefficient's numerator is assembled over Z, over
+/// the smallest powers of F and G that clear it, and divided by the part's common
+/// denominator once, so it is canonical as constructed (no cancellation is attempted beyond
+/// the one check [`Param::div_factor`] makes).
+pub fn to_param(h: &[ZPart]) -> Result<Vec<MPoly<Param>>, Error> {
+    let space = ParamSpace::standard();
+    let pv = space.vars().clone();
+    let x = |i| MPoly::<Int>::var(&pv, i);
+    let (ff, gg) = (x(0) + x(1), x(0) - x(1));
+    let mut fpow = vec![MPoly::one(&pv)];
+    let mut gpow = vec![MPoly::one(&pv)];
+    let mut fg: std::collections::HashMap<(usize, usize), MPoly<Int>> = Default::default();
+    let wv = w_vars();
+    let mut out = Vec::new();
+    for (d, part) in h.iter().enumerate() {
+        let den = part.denom();
+        // (w1, w2) -> [(i, j, c)]
+        let mut by_w: BTreeMap<(u32, u32), Vec<Term<'_>>> = BTreeMap::new();
+        for (e, c) in part.numer().terms() {
+            debug_assert!(e[crate::reversible::V4] == 0);
+            by_w.entry((e[W1], e[W2]))
+                .or_default()
+                .push((e[EF] as i64, e[EM] as i64, c));
+        }
+        let mut terms = Vec::new();
+        for ((a1, a2), cs) in by_w {
+            // exponents of F and G before clearing: 1 + i - j and 2d - i
+            let ef = |&(i, j, _): &(i64, i64, &Int)| 1 + i - j;
+            let eg = |&(i, _, _): &(i64, i64, &Int)| 2 * d as i64 - i;
+            let fs = cs.iter().map(ef).min().expect("a term").min(0);
+            let gs = cs.iter().map(eg).min().expect("a term").min(0);
+            // clear negative exponents only: multiply through by F^-fs G^-gs
+            let mut num_terms: Vec<(u64, Int)> = Vec::new();
+            for t in &cs {
+                let (a, b) = ((ef(t) - fs) as usize, (eg(t) - gs) as usize);
+                while fpow.len() <= a {
+                    let next = fpow.last().expect("one").mul(&ff);
+                    fpow.push(next);
+                }
+                while gpow.len() <= b {
+                    let next = gpow.last().expect("one").mul(&gg);
+                    gpow.push(next);
+                }
+                let p = fg.entry((a, b)).or_insert_with(|| &fpow[a] * &gpow[b]);
+                let mono = pv.layout().var_pow(2, t.1 as u32)?;
+                num_terms.extend(
+                    p.raw()
+                        .0
+                        .iter()
+                        .map(|&m| m + mono)
+                        .zip(p.raw().1.iter().map(|k| k.mul(t.2))),
+                );
+            }
+            let num = MPoly::from_packed(&pv, num_terms).map_coeffs(|c| {
+                if den.is_one() {
+                    Rat::from_int(c.clone())
+                } else {
+                    Rat::new(c.clone(), den.clone()).expect("positive denominator")
+                }
+            });
+            // some term has no F (no G) left when fs < 0 (gs < 0): F, G, mu are independent,
+            // so the numerator is not divisible by the factor and nothing cancels (Param has
+            // no constructor that skips the check: div_factor makes one failing trial
+            // division per factor it divides by)
+            let mut c = Param::from_poly(&space, num);
+            if fs < 0 {
+                c = c.div_factor(0, (-fs) as u32);
+            }
+            if gs < 0 {
+                c = c.div_factor(1, (-gs) as u32);
+            }
+            terms.push((vec![a1, a2], c));
+        }
+        out.push(MPoly::from_terms(&wv, terms)?);
     }
-    p
+    Ok(out)
 }

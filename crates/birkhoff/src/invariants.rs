@@ -48,20 +48,26 @@ pub fn reduce<R: Ring>(p: &MPoly<R>) -> MPoly<R> {
         let next = &pows[m - 1] * &base;
         pows.push(next);
     }
-    let mut low = Vec::new();
-    let mut out = MPoly::zero(&v);
+    // every expanded term into one list, sorted and collected once (adding each expansion
+    // to a running sum would merge the whole sum once per term)
+    let mut terms: Vec<(u64, R)> = Vec::new();
     for (e, c) in p.terms() {
-        if e[V4] <= 1 {
-            low.push((e, c.clone()));
-            continue;
-        }
         let m = (e[V4] / 2) as usize;
         let mut rest = e.clone();
         rest[V4] %= 2;
         let mono = l.pack(&rest).expect("smaller exponents fit");
-        out = out + pows[m].mul_term(mono, c);
+        if m == 0 {
+            terms.push((mono, c.clone()));
+            continue;
+        }
+        let (pe, pc) = pows[m].raw();
+        terms.extend(
+            pe.iter()
+                .map(|&x| l.mul_unchecked(x, mono))
+                .zip(pc.iter().map(|x| x.mul(c))),
+        );
     }
-    out + MPoly::from_terms(&v, low).expect("same ring")
+    MPoly::from_packed(&v, terms)
 }
 
 /// `{F, G}` of polynomials in the invariants, from the bracket matrix, reduced:

@@ -27,7 +27,9 @@ pub mod lie_series;
 pub mod linear;
 pub mod normal_form;
 pub mod paper;
+pub mod reversible;
 pub mod scalar;
+pub mod zpart;
 
 pub use normal_form::{normal_form, symbolic, NormalForm};
 pub use scalar::{Params, Scalar};

@@ -8,6 +8,7 @@
 use crate::homological::solve;
 use crate::invariants::{bracket, reduce};
 use crate::scalar::Scalar;
+use crate::zpart::ZPart;
 use kamnf_poly::{Error, MPoly, Rat, Ring};
 
 /// Weights giving the degree in the invariants w1, w2, v3, v4 (the first four variables);
@@ -18,7 +19,12 @@ pub fn w_weights(nvars: usize) -> Vec<u32> {
 
 /// Homogeneous parts `parts[d]` (degree d in w) of a polynomial in the invariants.
 pub fn split<S: Scalar>(h: &MPoly<S>, n: u32) -> Vec<MPoly<S>> {
-    let w = w_weights(h.vars().len());
+    let w = if h.vars().names().iter().any(|x| x == "v3") {
+        w_weights(h.vars().len())
+    } else {
+        // the even representation of crate::reversible: w1, w2, v4, parameters...
+        (0..h.vars().len()).map(|i| u32::from(i < 3)).collect()
+    };
     (0..=n).map(|d| h.weighted_part(&w, d as u64)).collect()
 }
 
@@ -70,7 +76,83 @@ pub fn lie_transform<R: Ring>(
 
 /// Normalises `h` (a polynomial in w1, w2, v3, v4 whose degree-1 part is
 /// `omega1 w1 - omega2 w2`) through degree `n`.
+///
+/// A Hamiltonian even in v3 (eq. (HamToBeNormaled) is) goes through
+/// [`crate::reversible::normalize`], with half the data and two products per bracket; the
+/// result, generating functions included, is the same as [`normalize_general`]'s.
 pub fn normalize<S: Scalar>(
+    h: &MPoly<S>,
+    n: u32,
+    omega1: &S,
+    omega2: &S,
+) -> Result<Normalized<S>, Error> {
+    let big_omega = omega1.sub(omega2);
+    if big_omega.is_zero() {
+        return Err(Error::DivisionByZero(
+            "omega1 = omega2: the normal form is resonant".into(),
+        ));
+    }
+    let h = reduce(h);
+    let Some(he) = crate::reversible::to_even(&h) else {
+        return normalize_general(&h, n, omega1, omega2);
+    };
+    let inv = S::one().div(&big_omega)?;
+    let parts = split(&he, n);
+    let v = h.vars().clone();
+    if let Some(r) = normalize_rat(&parts, &inv, &v) {
+        return Ok(r);
+    }
+    let (nf, gens) = crate::reversible::normalize(&parts, |p| p.scale(&inv));
+    Ok(Normalized {
+        h: nf.iter().map(|p| p.embed(&v)).collect::<Result<_, _>>()?,
+        g: gens
+            .iter()
+            .map(|g| crate::reversible::odd_to_invariants(g, &v))
+            .collect(),
+    })
+}
+
+/// Over Q (a rational parameter point), the even route in [`ZPart`]s: integer numerators over
+/// a common denominator, so that sums and products pay no gcd per term. `None` for any other
+/// coefficient ring.
+fn normalize_rat<S: Scalar>(
+    parts: &[MPoly<S>],
+    inv_omega: &S,
+    v: &std::sync::Arc<kamnf_poly::Vars>,
+) -> Option<Normalized<S>> {
+    use std::any::Any;
+    let parts: Vec<&MPoly<Rat>> = parts
+        .iter()
+        .map(|p| (p as &dyn Any).downcast_ref::<MPoly<Rat>>())
+        .collect::<Option<_>>()?;
+    let inv = (inv_omega as &dyn Any).downcast_ref::<Rat>()?;
+    let z: Vec<ZPart> = parts.into_iter().map(ZPart::from_rat).collect();
+    let (nf, gens) = crate::reversible::normalize(&z, |p| p.scale_rat(inv));
+    let back = |p: MPoly<Rat>| -> MPoly<S> {
+        *(Box::new(p) as Box<dyn Any>)
+            .downcast::<MPoly<S>>()
+            .expect("S is Rat")
+    };
+    Some(Normalized {
+        h: nf
+            .iter()
+            .map(|p| back(p.to_rat().embed(v).expect("a subset of the variables")))
+            .collect(),
+        g: gens
+            .iter()
+            .map(|g| {
+                // over Z, one division per output term
+                let num = crate::reversible::odd_to_invariants(g.numer(), v);
+                let den = g.denom();
+                back(num.map_coeffs(|c| Rat::new(c.clone(), den.clone()).expect("den > 0")))
+            })
+            .collect(),
+    })
+}
+
+/// [`normalize`] for any Hamiltonian in the invariants: brackets by
+/// [`crate::invariants::bracket`], the homological equation by [`crate::homological::solve`].
+pub fn normalize_general<S: Scalar>(
     h: &MPoly<S>,
     n: u32,
     omega1: &S,

@@ -81,10 +81,18 @@ impl Int {
     pub fn gcd(&self, other: &Int) -> Int {
         match (self, other) {
             (Int::Small(a), Int::Small(b)) => {
-                let g = (*a as i128)
-                    .unsigned_abs()
-                    .gcd(&(*b as i128).unsigned_abs());
+                let g = a.unsigned_abs().gcd(&b.unsigned_abs());
                 Int::from_i128(g as i128)
+            }
+            // a big and a machine word: one remainder by the word, then machine gcd (the
+            // binary gcd on big integers shifts the big operand word by word)
+            (Int::Big(b), Int::Small(s)) | (Int::Small(s), Int::Big(b)) if *s != 0 => {
+                let m = s.unsigned_abs();
+                let r = (b % m)
+                    .magnitude()
+                    .to_u64()
+                    .expect("remainder below a word");
+                Int::from_i128(m.gcd(&r) as i128)
             }
             _ => Int::from_big(self.to_big().gcd(&other.to_big())),
         }
@@ -121,6 +129,22 @@ impl Int {
         );
         q
     }
+    /// The exponent of the largest power of 2 dividing `self`; `None` for zero.
+    pub fn trailing_zeros(&self) -> Option<u64> {
+        match self {
+            Int::Small(0) => None,
+            Int::Small(s) => Some(s.trailing_zeros() as u64),
+            Int::Big(b) => b.trailing_zeros(),
+        }
+    }
+    /// `self / 2^k`, for `self` divisible by `2^k`.
+    pub fn shr_exact(&self, k: u64) -> Int {
+        debug_assert!(self.is_zero() || self.trailing_zeros().is_some_and(|t| t >= k));
+        match self {
+            Int::Small(s) => Int::Small(s >> k.min(63)),
+            Int::Big(b) => Int::from_big(b >> k),
+        }
+    }
     /// Number of bits of the absolute value.
     pub fn bits(&self) -> u64 {
         match self {
@@ -152,7 +176,9 @@ impl Ring for Int {
                 Some(s) => Int::Small(s),
                 None => Int::Big(BigInt::from(*a as i128 + *b as i128)),
             },
-            _ => Int::from_big(self.to_big() + rhs.to_big()),
+            // by reference: one allocation for the result, none for the operands
+            (Int::Small(a), Int::Big(b)) | (Int::Big(b), Int::Small(a)) => Int::from_big(b + *a),
+            (Int::Big(a), Int::Big(b)) => Int::from_big(a + b),
         }
     }
     fn sub(&self, rhs: &Self) -> Self {
@@ -161,7 +187,9 @@ impl Ring for Int {
                 Some(s) => Int::Small(s),
                 None => Int::Big(BigInt::from(*a as i128 - *b as i128)),
             },
-            _ => Int::from_big(self.to_big() - rhs.to_big()),
+            (Int::Small(a), Int::Big(b)) => Int::from_big(*a - b),
+            (Int::Big(a), Int::Small(b)) => Int::from_big(a - *b),
+            (Int::Big(a), Int::Big(b)) => Int::from_big(a - b),
         }
     }
     fn mul(&self, rhs: &Self) -> Self {
@@ -172,6 +200,20 @@ impl Ring for Int {
             },
             (Int::Small(a), Int::Big(b)) | (Int::Big(b), Int::Small(a)) => Int::from_big(b * *a),
             (Int::Big(a), Int::Big(b)) => Int::from_big(a * b),
+        }
+    }
+    fn add_assign(&mut self, rhs: &Self) {
+        // in place when self is big: no allocation unless the value grows a word
+        if let Int::Big(a) = self {
+            match rhs {
+                Int::Big(b) => *a += b,
+                Int::Small(b) => *a += *b,
+            }
+            if let Some(v) = a.to_i64() {
+                *self = Int::Small(v);
+            }
+        } else {
+            *self = Ring::add(self, rhs);
         }
     }
     fn neg(&self) -> Self {
@@ -245,10 +287,16 @@ impl fmt::Debug for Int {
     }
 }
 
+/// Parses an optional sign and decimal digits, nothing else (no `_` separators), so that a
+/// number reads the same as an integer, a fraction or a decimal.
 impl FromStr for Int {
     type Err = crate::Error;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         let t = s.trim();
+        let digits = t.strip_prefix(['-', '+']).unwrap_or(t);
+        if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+            return Err(crate::Error::Parse(format!("'{s}' is not an integer")));
+        }
         BigInt::from_str(t)
             .map(Int::from_big)
             .map_err(|_| crate::Error::Parse(format!("'{s}' is not an integer")))
@@ -266,5 +314,43 @@ impl<'de> serde::Deserialize<'de> for Int {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let s = String::deserialize(d)?;
         s.parse().map_err(serde::de::Error::custom)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The machine-word shortcuts (big and small gcd, in-place sums, shifts) against BigInt.
+    #[test]
+    fn shortcuts_agree_with_big_integers() {
+        let vals: Vec<Int> = [
+            "0",
+            "1",
+            "-6",
+            "9223372036854775807",
+            "-9223372036854775808",
+            "340282366920938463463374607431768211456",
+            "-1237940039285380274899124224",
+            "12345678901234567890123456789000",
+        ]
+        .iter()
+        .map(|s| s.parse().unwrap())
+        .collect();
+        for a in &vals {
+            for b in &vals {
+                let (x, y) = (a.to_big(), b.to_big());
+                assert_eq!(a.gcd(b), Int::from_big(num_integer::Integer::gcd(&x, &y)));
+                assert_eq!(Ring::add(a, b), Int::from_big(&x + &y));
+                assert_eq!(Ring::sub(a, b), Int::from_big(&x - &y));
+                let mut c = a.clone();
+                c.add_assign(b);
+                assert_eq!(c, Int::from_big(&x + &y));
+            }
+            if let Some(t) = a.trailing_zeros() {
+                assert_eq!(a.shr_exact(t), Int::from_big(a.to_big() >> t));
+                assert_eq!(a.shr_exact(t).trailing_zeros(), Some(0));
+            }
+        }
     }
 }

@@ -169,6 +169,11 @@ impl Ring for Rat {
                     Rat::from_i128(a * d + c * b, b * d)
                 }
             }
+            // integers need no gcd (BigRational would run one against the denominator 1)
+            _ if self.is_integer() && rhs.is_integer() => {
+                Rat::from_int(Ring::add(&self.numer(), &rhs.numer()))
+            }
+            (Rat::Big(a), Rat::Big(b)) => Rat::from_big(a + b),
             _ => Rat::from_big(self.to_big() + rhs.to_big()),
         }
     }
@@ -192,6 +197,10 @@ impl Ring for Rat {
                     _ => Rat::Big(BigRational::new_raw(BigInt::from(n), BigInt::from(m))),
                 }
             }
+            _ if self.is_integer() && rhs.is_integer() => {
+                Rat::from_int(Ring::mul(&self.numer(), &rhs.numer()))
+            }
+            (Rat::Big(a), Rat::Big(b)) => Rat::from_big(a * b),
             _ => Rat::from_big(self.to_big() * rhs.to_big()),
         }
     }
@@ -350,5 +359,36 @@ impl<'de> serde::Deserialize<'de> for Rat {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let s = String::deserialize(d)?;
         s.parse().map_err(serde::de::Error::custom)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The integer shortcuts of sums and products against BigRational, canonical forms
+    /// included (a big sum that fits a word again is `Small`).
+    #[test]
+    fn integer_shortcuts_agree_with_big_rationals() {
+        let vals: Vec<Rat> = [
+            "0",
+            "-3",
+            "9223372036854775807",
+            "-9223372036854775808",
+            "340282366920938463463374607431768211456",
+            "-340282366920938463463374607431768211455",
+            "1/3",
+            "-170141183460469231731687303715884105728/3",
+        ]
+        .iter()
+        .map(|s| s.parse().unwrap())
+        .collect();
+        for a in &vals {
+            for b in &vals {
+                let (x, y) = (a.to_big(), b.to_big());
+                assert_eq!(Ring::add(a, b), Rat::from_big(&x + &y), "{a} + {b}");
+                assert_eq!(Ring::mul(a, b), Rat::from_big(&x * &y), "{a} * {b}");
+            }
+        }
     }
 }

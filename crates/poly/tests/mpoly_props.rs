@@ -718,13 +718,14 @@ fn parse_errors_name_the_input() {
 /// `Int` accepts `_` digit separators (num-bigint does), so a `p/q` rational accepts them, but
 /// the decimal path of `Rat` rejects them: the same number parses or not depending on the form.
 #[test]
-#[ignore = "BUG: \"1_000\".parse::<Rat>() is an error but \"1_000/1\".parse::<Rat>() is 1000 (Int::from_str inherits num-bigint's '_' separators)"]
 fn underscore_separators_are_treated_consistently() {
     let as_decimal = "1_000".parse::<Rat>().ok();
     let as_fraction = "1_000/1".parse::<Rat>().ok();
     let as_int = "1_000".parse::<Int>().ok().map(Rat::from);
     assert_eq!(as_decimal, as_fraction);
     assert_eq!(as_fraction, as_int);
+    assert_eq!(as_int, None, "no digit separators in any form");
+    assert_eq!("+17".parse::<Int>().unwrap(), Int::from(17));
 }
 
 /// `Rat::powi` refuses exponents past `u32::MAX` (documented) rather than wrapping them.

@@ -77,6 +77,13 @@ pub fn mul_dense<C, A: Acc<C>>(
         }
         *r = (da + db + 1) as usize;
     }
+    // A block of leading variables in which both operands are homogeneous (as the parts of a
+    // normal form are in the phase-space variables) determines its last exponent from the
+    // others: leave that variable out of the index, which divides the box by its radix.
+    let hom = homogeneous_prefix(a.0, b.0, l);
+    if let Some((r, _)) = hom {
+        radix[r - 1] = 1;
+    }
     let mut size: usize = 1;
     for &r in &radix {
         size = size.checked_mul(r)?;
@@ -93,7 +100,13 @@ pub fn mul_dense<C, A: Acc<C>>(
     for i in (0..n.saturating_sub(1)).rev() {
         stride[i] = stride[i + 1] * radix[i + 1];
     }
-    let index = |m: u64| -> usize { (0..n).map(|i| l.exp(m, i) as usize * stride[i]).sum() };
+    let skip = hom.map_or(usize::MAX, |(r, _)| r - 1);
+    let index = |m: u64| -> usize {
+        (0..n)
+            .filter(|&i| i != skip)
+            .map(|i| l.exp(m, i) as usize * stride[i])
+            .sum()
+    };
     let ia: Vec<usize> = a.0.iter().map(|&m| index(m)).collect();
     let ib: Vec<usize> = b.0.iter().map(|&m| index(m)).collect();
     let mut acc: Vec<A> = vec![A::zero(); size];
@@ -113,11 +126,29 @@ pub fn mul_dense<C, A: Acc<C>>(
                 e[i] = (r / stride[i]) as u32;
                 r %= stride[i];
             }
+            if let Some((p, deg)) = hom {
+                e[p - 1] = deg - e[..p - 1].iter().sum::<u32>();
+            }
             exps.push(l.pack(&e).expect("exponents bounded by the box"));
             coeffs.push(c);
         }
     }
     Some((exps, coeffs))
+}
+
+/// The longest proper prefix `x_0..x_{r-1}` (2 <= r < nvars) of variables in which every
+/// monomial of `a` has one total degree and every monomial of `b` another, with the product's
+/// degree there. Proper: the case is phase-space variables followed by parameters; when every
+/// variable is in the block the choice between dense and heap is left as it was.
+fn homogeneous_prefix(a: &[u64], b: &[u64], l: &Layout) -> Option<(usize, u32)> {
+    let n = l.nvars();
+    let (&a0, &b0) = (a.first()?, b.first()?);
+    let prefix = |m: u64, r: usize| (0..r).map(|i| l.exp(m, i)).sum::<u32>();
+    (2..n).rev().find_map(|r| {
+        let (da, db) = (prefix(a0, r), prefix(b0, r));
+        let hom = a.iter().all(|&m| prefix(m, r) == da) && b.iter().all(|&m| prefix(m, r) == db);
+        hom.then_some((r, da + db))
+    })
 }
 
 /// Johnson's heap merge: the heap holds at most one pending product per row of `a`.
@@ -186,24 +217,166 @@ pub fn mul_generic<R: Ring>(a: TermsRef<'_, R>, b: TermsRef<'_, R>, l: &Layout) 
 }
 
 /// Z: when every coefficient is a machine word and no sum can pass 2^126, accumulate
-/// `i64 * i64` products in `i128`; otherwise fall back to big integers.
+/// `i64 * i64` products in `i128`; when the coefficients are a few words long, accumulate
+/// exact multi-word products in fixed-width two's-complement words ([`Limbs`], [`Wide`]);
+/// past that, fall back to big integers.
 pub fn mul_int(a: TermsRef<'_, Int>, b: TermsRef<'_, Int>, l: &Layout) -> Terms<Int> {
     let small = |c: &[Int]| c.iter().map(|x| x.as_i64()).collect::<Option<Vec<i64>>>();
-    if let (Some(sa), Some(sb)) = (small(a.1), small(b.1)) {
-        let bits = |v: &[i64]| {
-            v.iter()
-                .map(|x| 64 - x.unsigned_abs().leading_zeros())
-                .max()
-                .unwrap_or(0)
-        };
-        let terms = a.1.len().min(b.1.len()) as u64;
-        let len_bits = 64 - terms.leading_zeros();
-        if bits(&sa) + bits(&sb) + len_bits <= 126 {
+    let bits = |v: &[Int]| v.iter().map(|x| x.bits()).max().unwrap_or(0);
+    let terms = a.1.len().min(b.1.len()) as u64;
+    let len_bits = (64 - terms.leading_zeros()) as u64;
+    let need = bits(a.1) + bits(b.1) + len_bits + 1;
+    if need <= 127 {
+        if let (Some(sa), Some(sb)) = (small(a.1), small(b.1)) {
             let (e, c) = mul_with::<i64, i128>((a.0, &sa), (b.0, &sb), l);
             return (e, c.into_iter().map(Int::from_i128).collect());
         }
     }
-    mul_generic(a, b, l)
+    // the smallest (input words, sum words) that holds both
+    let (lw, aw) = (bits(a.1).max(bits(b.1)).div_ceil(64), need.div_ceil(64));
+    let fits = |l: u64, acc: u64| lw <= l && aw <= acc;
+    match () {
+        _ if fits(2, 3) => mul_wide::<2, 3>(a, b, l),
+        _ if fits(3, 5) => mul_wide::<3, 5>(a, b, l),
+        _ if fits(4, 7) => mul_wide::<4, 7>(a, b, l),
+        _ if fits(5, 9) => mul_wide::<5, 9>(a, b, l),
+        _ if fits(7, 13) => mul_wide::<7, 13>(a, b, l),
+        _ if fits(9, 17) => mul_wide::<9, 17>(a, b, l),
+        _ if fits(13, 25) => mul_wide::<13, 25>(a, b, l),
+        _ if fits(17, 33) => mul_wide::<17, 33>(a, b, l),
+        _ => mul_generic(a, b, l),
+    }
+}
+
+/// An integer as sign and `L` little-endian magnitude words.
+#[derive(Clone, Copy)]
+pub struct Limbs<const L: usize> {
+    mag: [u64; L],
+    neg: bool,
+}
+
+impl<const L: usize> Limbs<L> {
+    fn from_int(x: &Int) -> Option<Self> {
+        let mut mag = [0u64; L];
+        let neg = x.is_negative();
+        match x {
+            Int::Small(s) => mag[0] = s.unsigned_abs(),
+            Int::Big(b) => {
+                let (_, d) = b.to_u64_digits();
+                if d.len() > L {
+                    return None;
+                }
+                mag[..d.len()].copy_from_slice(&d);
+            }
+        }
+        Some(Limbs { mag, neg })
+    }
+}
+
+/// A sum of products of [`Limbs`], in `A` two's-complement words (no overflow check: the
+/// caller sizes `A` from the operands' bits and the number of terms).
+#[derive(Clone, Copy)]
+pub struct Wide<const A: usize>([u64; A]);
+
+impl<const L: usize, const A: usize> Acc<Limbs<L>> for Wide<A> {
+    fn zero() -> Self {
+        Wide([0; A])
+    }
+    #[inline(always)]
+    fn add_mul(&mut self, a: &Limbs<L>, b: &Limbs<L>) {
+        // schoolbook product of the magnitudes, into A words (A >= 2L - 1 + carry)
+        let mut p = [0u64; A];
+        for i in 0..L {
+            if a.mag[i] == 0 {
+                continue;
+            }
+            let mut carry = 0u128;
+            for j in 0..L {
+                if i + j >= A {
+                    break;
+                }
+                let t = a.mag[i] as u128 * b.mag[j] as u128 + p[i + j] as u128 + carry;
+                p[i + j] = t as u64;
+                carry = t >> 64;
+            }
+            if i + L < A {
+                p[i + L] = carry as u64;
+            }
+        }
+        let acc = &mut self.0;
+        if a.neg != b.neg {
+            let mut borrow = false;
+            for k in 0..A {
+                let (d, b1) = acc[k].overflowing_sub(p[k]);
+                let (d, b2) = d.overflowing_sub(borrow as u64);
+                acc[k] = d;
+                borrow = b1 | b2;
+            }
+        } else {
+            let mut carry = false;
+            for k in 0..A {
+                let (s, c1) = acc[k].overflowing_add(p[k]);
+                let (s, c2) = s.overflowing_add(carry as u64);
+                acc[k] = s;
+                carry = c1 | c2;
+            }
+        }
+    }
+    fn is_zero(&self) -> bool {
+        self.0.iter().all(|&w| w == 0)
+    }
+}
+
+impl<const A: usize> Wide<A> {
+    fn to_int(self) -> Int {
+        let w = self.0;
+        let neg = w[A - 1] >> 63 == 1;
+        // the value fits in i64 when every word above the first is the sign extension
+        let ext = if neg { u64::MAX } else { 0 };
+        if w[1..].iter().all(|&x| x == ext) && ((w[0] >> 63 == 1) == neg) {
+            return Int::Small(w[0] as i64);
+        }
+        let mut mag = w;
+        if neg {
+            // two's complement negation
+            let mut carry = true;
+            for x in mag.iter_mut() {
+                let (s, c) = (!*x).overflowing_add(carry as u64);
+                *x = s;
+                carry = c;
+            }
+        }
+        let digits: Vec<u32> = mag
+            .iter()
+            .flat_map(|&x| [x as u32, (x >> 32) as u32])
+            .collect();
+        let m = num_bigint::BigUint::new(digits);
+        let sign = if neg {
+            num_bigint::Sign::Minus
+        } else {
+            num_bigint::Sign::Plus
+        };
+        Int::from_big(num_bigint::BigInt::from_biguint(sign, m))
+    }
+}
+
+/// The product over Z with [`Limbs`] inputs and [`Wide`] sums; falls back to big integers
+/// when a coefficient has more than `L` words.
+fn mul_wide<const L: usize, const A: usize>(
+    a: TermsRef<'_, Int>,
+    b: TermsRef<'_, Int>,
+    l: &Layout,
+) -> Terms<Int> {
+    let conv = |c: &[Int]| {
+        c.iter()
+            .map(Limbs::<L>::from_int)
+            .collect::<Option<Vec<_>>>()
+    };
+    let (Some(la), Some(lb)) = (conv(a.1), conv(b.1)) else {
+        return mul_generic(a, b, l);
+    };
+    let (e, c) = mul_with::<Limbs<L>, Wide<A>>((a.0, &la), (b.0, &lb), l);
+    (e, c.into_iter().map(Wide::to_int).collect())
 }
 
 /// Q: clear denominators, multiply over Z, divide once at the end.
@@ -378,6 +551,96 @@ mod tests {
         assert_eq!(flat(heap), want);
         let fast = mul_int((&a.0, &a.1), (&b.0, &b.1), &l);
         assert_eq!(fast.0.into_iter().zip(fast.1).collect::<Vec<_>>(), want);
+    }
+
+    #[test]
+    fn homogeneous_blocks_agree_with_naive() {
+        // homogeneous of degrees 3 and 2 in (x0, x1, x2), any degree in x3
+        let l = Layout::new(4).unwrap();
+        let mk = |v: &[([u32; 4], i64)]| {
+            let mut t: Vec<(u64, Int)> = v
+                .iter()
+                .map(|(e, c)| (l.pack(e).unwrap(), Int::from(*c)))
+                .collect();
+            t.sort_by_key(|x| Reverse(x.0));
+            t.into_iter().unzip::<u64, Int, Vec<u64>, Vec<Int>>()
+        };
+        let a = mk(&[
+            ([3, 0, 0, 1], 2),
+            ([1, 1, 1, 0], -3),
+            ([0, 0, 3, 4], 5),
+            ([0, 2, 1, 2], 7),
+        ]);
+        let b = mk(&[([2, 0, 0, 0], 1), ([0, 1, 1, 3], -1), ([0, 0, 2, 1], 4)]);
+        assert_eq!(homogeneous_prefix(&a.0, &b.0, &l), Some((3, 5)));
+        let want = naive((&a.0, &a.1), (&b.0, &b.1), &l);
+        let dense = mul_dense::<Int, RingAcc<Int>>((&a.0, &a.1), (&b.0, &b.1), &l).unwrap();
+        let got: Vec<(u64, Int)> = dense
+            .0
+            .into_iter()
+            .zip(dense.1.into_iter().map(|x| x.0))
+            .collect();
+        assert_eq!(got, want);
+    }
+
+    #[test]
+    fn multi_word_kernel_agrees_with_naive() {
+        let l = Layout::new(2).unwrap();
+        let big = |s: &str| s.parse::<Int>().unwrap();
+        // coefficients of 1 to 4 words, both signs, products that cancel to zero and to
+        // values that fit a machine word again
+        let vals = [
+            big("-340282366920938463463374607431768211457"),
+            big("18446744073709551616"),
+            big("-1"),
+            big("115792089237316195423570985008687907853269984665640564039457584007913129639935"),
+            big("-9223372036854775808"),
+            big("12345678901234567890123456789"),
+        ];
+        for k in 0..vals.len() {
+            let mk = |off: usize| {
+                let mut t: Vec<(u64, Int)> = (0..4)
+                    .map(|i| {
+                        (
+                            l.pack(&[i as u32, (3 - i) as u32]).unwrap(),
+                            vals[(i + off) % vals.len()].clone(),
+                        )
+                    })
+                    .collect();
+                t.sort_by_key(|x| Reverse(x.0));
+                t.into_iter().unzip::<u64, Int, Vec<u64>, Vec<Int>>()
+            };
+            let (a, b) = (mk(k), mk(k + 1));
+            let want = naive((&a.0, &a.1), (&b.0, &b.1), &l);
+            let fast = mul_int((&a.0, &a.1), (&b.0, &b.1), &l);
+            assert_eq!(fast.0.into_iter().zip(fast.1).collect::<Vec<_>>(), want);
+            let heap = mul_heap::<Limbs<4>, Wide<9>>(
+                (
+                    &a.0,
+                    &a.1.iter()
+                        .map(|x| Limbs::from_int(x).unwrap())
+                        .collect::<Vec<_>>(),
+                ),
+                (
+                    &b.0,
+                    &b.1.iter()
+                        .map(|x| Limbs::from_int(x).unwrap())
+                        .collect::<Vec<_>>(),
+                ),
+                &l,
+            );
+            let heap: Vec<(u64, Int)> = heap
+                .0
+                .into_iter()
+                .zip(heap.1.into_iter().map(Wide::to_int))
+                .collect();
+            assert_eq!(heap, want);
+        }
+        // x - x and a product equal to i64::MIN come back as machine words
+        let (a, b) = (vec![0u64], vec![big("-4294967296")]);
+        let p = mul_int((&a, &b), (&a, &[big("2147483648")]), &l);
+        assert_eq!(p.1, vec![big("-9223372036854775808")]);
+        assert!(matches!(p.1[0], Int::Small(_)));
     }
 
     #[test]
