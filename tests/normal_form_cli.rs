@@ -89,3 +89,23 @@ fn errata_json_is_a_list_of_the_documented_records() {
         }
     }
 }
+
+#[test]
+fn generating_functions_on_request() {
+    let (code, out, _) = kamnf(&[
+        "normal-form",
+        "--order",
+        "3",
+        "--at",
+        "f1=3,f2=1,mu=1/2",
+        "--generators",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let keys: Vec<&String> = v["generators"].as_object().unwrap().keys().collect();
+    assert_eq!(keys, ["4", "6"]);
+    assert_eq!(v["generators"]["4"], "128*w1*v3 + 64*w2*v3 + 40*v3*v4");
+    assert_one_line_error(&["normal-form", "--generators", "--format", "latex"]);
+}

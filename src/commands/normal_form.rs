@@ -24,6 +24,10 @@ pub struct Args {
     pub at: Option<String>,
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
+    /// Also print the generating function G_2k of each Lie step, in (w1, w2, v3, v4) with
+    /// v3 = sqrt2 w3, v4 = sqrt2 w4 (text and json).
+    #[arg(long)]
+    pub generators: bool,
 }
 
 impl Default for Args {
@@ -32,6 +36,7 @@ impl Default for Args {
             order: 4,
             at: None,
             format: Format::Text,
+            generators: false,
         }
     }
 }
@@ -79,19 +84,61 @@ fn check_order(n: u32) -> Result<(), String> {
 
 pub fn run(a: &Args) -> Result<Outcome, String> {
     check_order(a.order)?;
+    if a.generators && a.format == Format::Latex {
+        return Err("--generators is available with --format text or json".into());
+    }
     let text = match &a.at {
-        None => {
-            let nf = symbolic_fast(a.order).map_err(|e| e.to_string())?;
-            render(&nf, None, a.format)
-        }
+        // the generating functions come from the direct route; the consolidated one is faster
+        None if a.generators => with_generators(
+            &kamnf_birkhoff::symbolic(a.order).map_err(|e| e.to_string())?,
+            None,
+            a.format,
+        ),
+        None => render(
+            &symbolic_fast(a.order).map_err(|e| e.to_string())?,
+            None,
+            a.format,
+        ),
         Some(s) => {
             let [f1, f2, mu] = parse_point(s)?;
             let p = Params::at(f1, f2, mu).map_err(|e| e.to_string())?;
             let nf = normal_form(&p, a.order).map_err(|e| e.to_string())?;
-            render(&nf, Some(&p), a.format)
+            if a.generators {
+                with_generators(&nf, Some(&p), a.format)
+            } else {
+                render(&nf, Some(&p), a.format)
+            }
         }
     };
     Ok(Outcome { text, ok: true })
+}
+
+/// The normal form followed by its generating functions: `G4`, `G6`, ... (text), or a
+/// `"generators"` object beside `"H"` (json).
+fn with_generators<S: Show + Ring>(
+    nf: &NormalForm<S>,
+    at: Option<&Params<Rat>>,
+    format: Format,
+) -> String {
+    let gens = nf.generators.iter().enumerate().skip(2);
+    match format {
+        Format::Json => {
+            let mut v = json_value(nf, at);
+            let g: serde_json::Map<String, serde_json::Value> = gens
+                .map(|(k, g)| ((2 * k).to_string(), serde_json::Value::String(g.to_cas())))
+                .collect();
+            v["generators"] = serde_json::Value::Object(g);
+            json(&v)
+        }
+        _ => {
+            let mut out = render(nf, at, format);
+            out.push_str("Generating functions (in w1, w2, v3 = sqrt2*w3, v4 = sqrt2*w4):\n");
+            for (k, g) in gens {
+                out.push_str(&format!("G{} = {}\n", 2 * k, g.show_as(Style::Text)));
+            }
+            out
+        }
+    }
 }
 
 struct HMap<'a, S>(&'a NormalForm<S>);
