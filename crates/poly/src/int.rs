@@ -305,17 +305,7 @@ impl FromStr for Int {
 
 crate::ring_ops!(Int);
 
-impl serde::Serialize for Int {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(&self.to_string())
-    }
-}
-impl<'de> serde::Deserialize<'de> for Int {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let s = String::deserialize(d)?;
-        s.parse().map_err(serde::de::Error::custom)
-    }
-}
+crate::serde_via_string!(Int);
 
 #[cfg(test)]
 mod tests {

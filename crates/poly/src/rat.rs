@@ -350,17 +350,7 @@ impl FromStr for Rat {
 
 crate::ring_ops!(Rat);
 
-impl serde::Serialize for Rat {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(&self.to_string())
-    }
-}
-impl<'de> serde::Deserialize<'de> for Rat {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let s = String::deserialize(d)?;
-        s.parse().map_err(serde::de::Error::custom)
-    }
-}
+crate::serde_via_string!(Rat);
 
 #[cfg(test)]
 mod tests {
