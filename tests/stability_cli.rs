@@ -110,3 +110,44 @@ fn single_simulation_runs() {
     assert!(v["max_r"].as_f64().unwrap() > 0.04);
     assert!(v["final_delta_h"].as_f64().unwrap() < 0.0);
 }
+
+#[test]
+fn simulate_dissipation_option() {
+    // eq. (dvf1) blows up in the gap within ~150 periods; the paper's eq. (dvf2) does not
+    let one = |d: &str| {
+        let (code, out, err) = kamnf(&[
+            "simulate",
+            "--Pe",
+            "1.5",
+            "--periods",
+            "200",
+            "--dissipation",
+            d,
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str::<serde_json::Value>(&out).unwrap()
+    };
+    let v1 = one("dvf1");
+    assert_eq!(v1["spec"]["dissipation"], "dvf1");
+    assert!(v1["stopped_at"].as_f64().unwrap() < 600.0);
+    let v2 = one("dvf2");
+    assert_eq!(v2["spec"]["dissipation"], "dvf2");
+    assert!(v2["stopped_at"].is_null());
+    let (code, out, _) = kamnf(&[
+        "simulate",
+        "--Pe",
+        "1.5",
+        "--periods",
+        "200",
+        "--dissipation",
+        "dvf1",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("dissipation eq. (dvf1)"), "{out}");
+    one_line_error(
+        &["simulate", "--Pe", "1.5", "--dissipation", "dvf3"],
+        "dvf3",
+    );
+}

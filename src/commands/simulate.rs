@@ -4,8 +4,9 @@
 
 use crate::output::{json, Format};
 use crate::Outcome;
+use kamnf_kirchhoff::dissipation::Dissipation;
 use kamnf_kirchhoff::experiments::{
-    self as ex, grid, period, run_all, spectrum_statements, spectrum_sweep, stabustab_specs,
+    self as ex, grid, period, run_all, spectrum_statements, spectrum_sweep_with, stabustab_specs,
     stabustab_statements, transition_specs, transition_statements, Labelled, RunResult, RunSpec,
     SpectrumPoint, Statement, Verdict,
 };
@@ -31,6 +32,25 @@ pub enum Figure {
     All,
     Stabustab,
     Transition,
+}
+
+/// The dissipation field simulated (and used in the spectrum sweep).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum DissipationArg {
+    /// eq. (dvf1): -(1/F_p) grad_p H (not the paper's choice; does not keep q1 p2 - q2 p1)
+    Dvf1,
+    /// eq. (dvf2): R, the field the paper says it simulates
+    #[default]
+    Dvf2,
+}
+
+impl From<DissipationArg> for Dissipation {
+    fn from(d: DissipationArg) -> Dissipation {
+        match d {
+            DissipationArg::Dvf1 => Dissipation::Dvf1,
+            DissipationArg::Dvf2 => Dissipation::Dvf2,
+        }
+    }
 }
 
 #[derive(clap::Args, Clone, Debug)]
@@ -78,6 +98,9 @@ pub struct Args {
     /// single run: nu^a_1 (nu^a_2 = 0, nu^a_3 = P_e)
     #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
     pub nu1: f64,
+    /// dissipation field: dvf2 (R, as the paper says) or dvf1 (the unprojected -grad_p H/F_p)
+    #[arg(long, value_enum, default_value_t = DissipationArg::Dvf2)]
+    pub dissipation: DissipationArg,
     /// single run: length in periods 2 pi/omega
     #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
     pub periods: f64,
@@ -131,6 +154,8 @@ struct Timing {
 struct Report {
     shortened: bool,
     fraction: f64,
+    /// "dvf2" (the paper's R) or "dvf1".
+    dissipation: Dissipation,
     statements: Vec<Statement>,
     timings: Vec<Timing>,
     files: Vec<String>,
@@ -312,6 +337,7 @@ fn single(a: &Args, v: &Vehicle) -> Result<Outcome, String> {
         dt: a.dt,
         steps: 1,
         samples: a.samples,
+        dissipation: a.dissipation.into(),
     };
     probe.validate()?;
     let steps = (a.periods * period(v, pe) / a.dt).round().max(1.0);
@@ -327,9 +353,10 @@ fn single(a: &Args, v: &Vehicle) -> Result<Outcome, String> {
     let text = match a.format {
         Format::Json => json(&r),
         _ => format!(
-            "One run at eq. (numparams): P_e = {pe}, eps = {}, q1 = {}, nu^a_1 = {}, dt = {}, {} periods ({} steps)\n\
+            "One run at eq. (numparams), dissipation eq. ({}): P_e = {pe}, eps = {}, q1 = {}, nu^a_1 = {}, dt = {}, {} periods ({} steps)\n\
              max r = {:.6}{}\nH(end) - H(0) = {:.6e}\nmax |L - L(0)| = {:.3e} (L = q1 p2 - q2 p1; conserved only at nu^a_1 = 0)\n\
              {:.3} s, {:.3e} steps/s\n",
+            spec.dissipation.name(),
             a.eps,
             a.q1,
             a.nu1,
@@ -370,6 +397,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         return Err(format!("--fraction {fraction} must be in (0, 10]"));
     }
     let shortened = fraction < 1.0;
+    let dissipation: Dissipation = a.dissipation.into();
     let samples = a.samples.clamp(2, 1_000_000);
     let mut statements = Vec::new();
     let mut timings = Vec::new();
@@ -380,7 +408,10 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     let mut newton_failures = Vec::new();
 
     if matches!(a.figure, Figure::All | Figure::Stabustab) {
-        let specs = stabustab_specs(&v, fraction, a.dt, samples);
+        let mut specs = stabustab_specs(&v, fraction, a.dt, samples);
+        for s in &mut specs {
+            s.1.dissipation = dissipation;
+        }
         let total: u64 = specs.iter().map(|s| s.1.steps).sum();
         let counter = AtomicU64::new(0);
         let t0 = Instant::now();
@@ -416,7 +447,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         let spe = grid(0.0, PE_MAX, a.spectrum_points.clamp(2, 100_000));
         let mut spec = Vec::new();
         for eps in [0.0, 0.05] {
-            let (pts, failed) = spectrum_sweep(&v, &spe, eps, ex::SPECTRUM_NU1);
+            let (pts, failed) = spectrum_sweep_with(&v, &spe, eps, ex::SPECTRUM_NU1, dissipation);
             for (pe, why) in failed {
                 newton_failures.push(format!("eps = {eps}, P_e = {pe}: {why}"));
             }
@@ -429,7 +460,10 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             SHORT_TRANSITION_POINTS
         });
         let pes = grid(0.0, PE_MAX, n.clamp(2, 10_000));
-        let specs = transition_specs(&v, &pes, fraction);
+        let mut specs = transition_specs(&v, &pes, fraction);
+        for s in &mut specs {
+            s.dissipation = dissipation;
+        }
         let total: u64 = specs.iter().map(|s| s.steps).sum();
         let counter = AtomicU64::new(0);
         let res = with_progress("numeric-transition", total, &counter, || {
@@ -460,6 +494,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         Format::Json => json(&Report {
             shortened,
             fraction,
+            dissipation,
             statements,
             timings,
             files,
@@ -479,6 +514,13 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
                 ));
             } else {
                 o.push_str("Run lengths of the paper (Section Numerics).\n\n");
+            }
+            if dissipation != Dissipation::Dvf2 {
+                o.push_str(&format!(
+                    "DISSIPATION {}: eq. ({}), not the paper's eq. (dvf2).\n\n",
+                    dissipation.name(),
+                    dissipation.name()
+                ));
             }
             o.push_str("Findings of Section Numerics, checked:\n");
             for s in &statements {

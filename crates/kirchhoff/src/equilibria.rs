@@ -2,14 +2,19 @@
 //! nearby non-vertical momenta (Section "Transitions", sec:numericTransitions), found by
 //! Newton's method started at q = p = 0, and the spectrum of their linearisation.
 
-use crate::dissipation;
+use crate::dissipation::Dissipation;
 use crate::hamiltonian::{Kirchhoff, State};
 use crate::spectrum::Cx;
 
 /// The full vector field X_H + eps R of eq. (simulatedthis).
 pub fn full_field(m: &Kirchhoff, eps: f64, x: State) -> State {
+    full_field_with(m, eps, Dissipation::Dvf2, x)
+}
+
+/// X_H + eps D with D the chosen dissipation field.
+pub fn full_field_with(m: &Kirchhoff, eps: f64, d: Dissipation, x: State) -> State {
     let a = m.vector_field(x);
-    let r = dissipation::field(m, x);
+    let r = d.field(m, x);
     std::array::from_fn(|i| a[i] + eps * r[i])
 }
 
@@ -60,14 +65,19 @@ pub fn solve(mut a: [[f64; 4]; 4], mut b: [f64; 4]) -> Option<[f64; 4]> {
 
 /// Newton's method for X_H + eps R = 0 from `start`.
 pub fn newton(m: &Kirchhoff, eps: f64, start: State) -> Result<State, String> {
+    newton_with(m, eps, Dissipation::Dvf2, start)
+}
+
+/// Newton's method for X_H + eps D = 0 from `start`.
+pub fn newton_with(m: &Kirchhoff, eps: f64, d: Dissipation, start: State) -> Result<State, String> {
     let mut x = start;
     for _ in 0..50 {
-        let f = full_field(m, eps, x);
+        let f = full_field_with(m, eps, d, x);
         let norm = f.iter().map(|v| v.abs()).fold(0.0, f64::max);
         if norm < 1e-14 {
             return Ok(x);
         }
-        let j = jacobian(|y| full_field(m, eps, y), x, 1e-4);
+        let j = jacobian(|y| full_field_with(m, eps, d, y), x, 1e-4);
         let dx = solve(j, f.map(|v| -v)).ok_or("singular Jacobian in Newton's method")?;
         for i in 0..4 {
             x[i] += dx[i];
@@ -76,7 +86,7 @@ pub fn newton(m: &Kirchhoff, eps: f64, start: State) -> Result<State, String> {
             return Err("Newton's method left the chart".into());
         }
     }
-    let f = full_field(m, eps, x);
+    let f = full_field_with(m, eps, d, x);
     if f.iter().all(|v| v.abs() < 1e-11) {
         Ok(x)
     } else {
@@ -161,8 +171,14 @@ pub struct Persisting {
 
 /// The equilibrium persisting from q = p = 0 (Newton from the origin) and its spectrum.
 pub fn persisting(m: &Kirchhoff, eps: f64) -> Result<Persisting, String> {
-    let x = newton(m, eps, [0.0; 4])?;
-    let j = jacobian(|y| full_field(m, eps, y), x, 1e-3);
+    persisting_with(m, eps, Dissipation::Dvf2)
+}
+
+/// [`persisting`] with the chosen dissipation field (its zeros are those of X_H for both
+/// fields, since each vanishes where grad_p H = 0).
+pub fn persisting_with(m: &Kirchhoff, eps: f64, d: Dissipation) -> Result<Persisting, String> {
+    let x = newton_with(m, eps, d, [0.0; 4])?;
+    let j = jacobian(|y| full_field_with(m, eps, d, y), x, 1e-3);
     Ok(Persisting {
         x,
         spectrum: eigenvalues(&j),

@@ -3,7 +3,8 @@
 //! findings as checked statements.
 
 use crate::classify::{region, Region};
-use crate::equilibria::persisting;
+use crate::dissipation::Dissipation;
+use crate::equilibria::persisting_with;
 use crate::hamiltonian::{Kirchhoff, State};
 use crate::params::Vehicle;
 use crate::spectrum::{Cx, Equilibrium};
@@ -45,6 +46,8 @@ pub struct RunSpec {
     pub steps: u64,
     /// Number of regularly spaced samples of (t, r, Delta H) to keep.
     pub samples: usize,
+    /// The dissipation field: eq. (dvf2) (the paper's R) unless asked otherwise.
+    pub dissipation: Dissipation,
 }
 
 impl RunSpec {
@@ -98,7 +101,7 @@ pub struct RunResult {
 pub fn run(v: &Vehicle, spec: &RunSpec, counter: &AtomicU64) -> Result<RunResult, String> {
     spec.validate()?;
     let model = spec.model(v);
-    let stepper = Splitting::new(model, spec.dt, spec.eps);
+    let stepper = Splitting::with_dissipation(model, spec.dt, spec.eps, spec.dissipation);
     let mut x: State = [spec.q1, 0.0, 0.0, 0.0];
     let h0 = model.energy(x);
     let l0 = Kirchhoff::angular_momentum(x);
@@ -253,6 +256,7 @@ pub fn stabustab_specs(
                     dt,
                     steps,
                     samples,
+                    dissipation: Dissipation::Dvf2,
                 },
             ));
         }
@@ -287,6 +291,7 @@ pub fn transition_specs(v: &Vehicle, pes: &[f64], fraction: f64) -> Vec<RunSpec>
                     .round()
                     .max(1.0) as u64,
                 samples: 2,
+                dissipation: Dissipation::Dvf2,
             });
         }
     }
@@ -313,11 +318,22 @@ pub fn spectrum_sweep(
     eps: f64,
     nu1: f64,
 ) -> (Vec<SpectrumPoint>, Vec<(f64, String)>) {
+    spectrum_sweep_with(v, pes, eps, nu1, Dissipation::Dvf2)
+}
+
+/// [`spectrum_sweep`] with the chosen dissipation field.
+pub fn spectrum_sweep_with(
+    v: &Vehicle,
+    pes: &[f64],
+    eps: f64,
+    nu1: f64,
+    d: Dissipation,
+) -> (Vec<SpectrumPoint>, Vec<(f64, String)>) {
     let mut ok = Vec::new();
     let mut failed = Vec::new();
     for &pe in pes {
         let m = Kirchhoff::new(*v, [nu1, 0.0, pe], SE);
-        match persisting(&m, eps) {
+        match persisting_with(&m, eps, d) {
             Ok(p) => ok.push(SpectrumPoint {
                 pe,
                 eps,
@@ -568,6 +584,7 @@ mod tests {
             dt: 0.04453,
             steps: 10,
             samples: 2,
+            dissipation: Dissipation::Dvf2,
         };
         assert!(good.validate().is_ok());
         assert!(RunSpec { dt: 0.0, ..good }.validate().is_err());

@@ -8,7 +8,8 @@
 //! * [`dual`]: forward-mode derivatives, so every vector field is the exact gradient of the
 //!   transcribed Hamiltonian;
 //! * [`hamiltonian`]: the reduced Hamiltonian eq. (HamRed) and its splitting H0 + H1 + H2 + H3;
-//! * [`dissipation`]: the dissipation vector field R of eq. (dvf2) and its exact flow;
+//! * [`dissipation`]: the dissipation vector field R of eq. (dvf2) (and, as an option, the
+//!   field of eq. (dvf1)) and their exact flows;
 //! * [`splitting`]: the exact flows of H0..H3 and the second-order composition of
 //!   Section "Splitting method" (sec:splitting);
 //! * [`equilibria`]: Newton's method for the persisting equilibria and their spectrum;

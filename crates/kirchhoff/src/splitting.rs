@@ -5,7 +5,7 @@
 //! A flow that would leave the chart (the upper hemisphere, r < 1) returns NaNs, which the
 //! callers report as an error.
 
-use crate::dissipation;
+use crate::dissipation::Dissipation;
 use crate::hamiltonian::{Kirchhoff, State};
 
 const NAN4: State = [f64::NAN; 4];
@@ -100,16 +100,24 @@ pub struct Splitting {
     pub model: Kirchhoff,
     pub dt: f64,
     pub eps: f64,
+    /// Which dissipation field G is the flow of (eq. dvf2 by default).
+    pub dissipation: Dissipation,
     /// e^{F_p F_l dt/2}
     e_half: f64,
 }
 
 impl Splitting {
+    /// With the paper's dissipation eps R, eq. (dvf2).
     pub fn new(model: Kirchhoff, dt: f64, eps: f64) -> Self {
+        Self::with_dissipation(model, dt, eps, Dissipation::Dvf2)
+    }
+
+    pub fn with_dissipation(model: Kirchhoff, dt: f64, eps: f64, dissipation: Dissipation) -> Self {
         Splitting {
             model,
             dt,
             eps,
+            dissipation,
             e_half: (model.fp * model.fl * dt / 2.0).exp(),
         }
     }
@@ -118,7 +126,8 @@ impl Splitting {
     /// so the order of application is immaterial).
     pub fn step(&self, x: State) -> State {
         let (m, h) = (&self.model, 0.5 * self.dt);
-        let x = dissipation::flow(m, x, h, self.eps);
+        let g = self.dissipation;
+        let x = g.flow(m, x, h, self.eps);
         let x = flow_h0(m, x, h);
         let x = flow_h3(m, x, h);
         let x = flow_h2_exp(x, self.e_half);
@@ -126,6 +135,6 @@ impl Splitting {
         let x = flow_h2_exp(x, self.e_half);
         let x = flow_h3(m, x, h);
         let x = flow_h0(m, x, h);
-        dissipation::flow(m, x, h, self.eps)
+        g.flow(m, x, h, self.eps)
     }
 }

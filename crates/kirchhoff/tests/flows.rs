@@ -4,7 +4,7 @@
 //! properties of the composed method: second order, symplectic at eps = 0, and conservation
 //! of q1 p2 - q2 p1 at vertical nu.
 
-use kamnf_kirchhoff::dissipation;
+use kamnf_kirchhoff::dissipation::{self, Dissipation};
 use kamnf_kirchhoff::dual::Dual;
 use kamnf_kirchhoff::hamiltonian::{hamiltonian_field, Kirchhoff, State};
 use kamnf_kirchhoff::splitting::{flow_h0, flow_h1, flow_h2, flow_h3, Splitting};
@@ -98,6 +98,57 @@ fn flow_of_the_dissipation_is_exact() {
             dissipation::field(&m, x).map(|v| eps * v)
         });
     }
+}
+
+#[test]
+fn flow_of_dvf1_is_exact() {
+    let m = model(0.01);
+    for eps in [0.05, 3.0] {
+        check(
+            "eps dvf1",
+            &|x, t| dissipation::flow_dvf1(&m, x, t, eps),
+            &|x| dissipation::field_dvf1(&m, x).map(|v| eps * v),
+        );
+    }
+}
+
+#[test]
+fn composition_with_dvf1_is_second_order_and_does_not_keep_angular_momentum() {
+    let m = model(0.01);
+    let eps = 0.1;
+    let field = |x: State| {
+        let a = m.vector_field(x);
+        let r = dissipation::field_dvf1(&m, x);
+        std::array::from_fn(|i| a[i] + eps * r[i])
+    };
+    let x0 = [0.2, -0.1, 0.3, 0.2];
+    let err = |dt: f64| {
+        let n = (0.8 / dt).round() as usize;
+        let s = Splitting::with_dissipation(m, dt, eps, Dissipation::Dvf1);
+        let mut x = x0;
+        for _ in 0..n {
+            x = s.step(x);
+        }
+        dist(x, rk4(&field, x0, 0.8, 2000))
+    };
+    let (e1, e2, e3) = (err(0.04), err(0.02), err(0.01));
+    let (o1, o2) = ((e1 / e2).log2(), (e2 / e3).log2());
+    assert!(
+        (o1 - 2.0).abs() < 0.15 && (o2 - 2.0).abs() < 0.15,
+        "errors {e1:e} {e2:e} {e3:e}, orders {o1} {o2}"
+    );
+    // at vertical nu, R keeps q1 p2 - q2 p1 and dvf1 does not
+    let vert = Kirchhoff::new(Vehicle::numparams(), [0.0, 0.0, 1.5], 6.0);
+    let l = |d: Dissipation| {
+        let s = Splitting::with_dissipation(vert, 0.04453, 0.1, d);
+        let mut x = x0;
+        for _ in 0..2000 {
+            x = s.step(x);
+        }
+        (Kirchhoff::angular_momentum(x) - Kirchhoff::angular_momentum(x0)).abs()
+    };
+    assert!(l(Dissipation::Dvf2) < 1e-12);
+    assert!(l(Dissipation::Dvf1) > 1e-3);
 }
 
 #[test]

@@ -1,9 +1,10 @@
 //! The paper's statements about the Kirchhoff model, checked.
 
 use kamnf_kirchhoff::classify::{classify, region, Region, TwistDeterminants};
+use kamnf_kirchhoff::dissipation::Dissipation;
 use kamnf_kirchhoff::experiments::{
-    grid, run, spectrum_statements, spectrum_sweep, stabustab_specs, stabustab_statements, RunSpec,
-    Verdict, SPECTRUM_NU1, STABUSTAB_DT,
+    grid, period, run, spectrum_statements, spectrum_sweep, spectrum_sweep_with, stabustab_specs,
+    stabustab_statements, RunSpec, Verdict, PERIODS_GAP, SPECTRUM_NU1, STABUSTAB_DT,
 };
 use kamnf_kirchhoff::spectrum::Equilibrium;
 use kamnf_kirchhoff::Vehicle;
@@ -134,4 +135,88 @@ fn gap_run_at_the_papers_length_grows_slowly() {
         "max r = {}",
         r0.max_r
     );
+}
+
+/// Max real part of the spectrum of the persisting equilibrium at P_e = 1.5, eps = .05.
+fn gap_real_part(nu1: f64, d: Dissipation) -> f64 {
+    let (p, f) = spectrum_sweep_with(&Vehicle::numparams(), &[1.5], 0.05, nu1, d);
+    assert!(f.is_empty(), "{f:?}");
+    p[0].max_re
+}
+
+/// The two readings of the dissipation against the printed scale of the top of Figure
+/// numeric-transition (real parts between -2e-6 and 5e-6 below C2). eq. (dvf2): the field is
+/// cubic at q = p = 0, so the real parts are ~ eps |q*|^2: 5.6e-7 at nu^a_1 = .01 and 16 times
+/// smaller at .0025 (on the printed scale). eq. (dvf1): 7.7e-3 whatever nu^a_1, over 1000
+/// times the printed scale, so the printed spectrum was not computed with eq. (dvf1).
+#[test]
+fn dissipation_readings_against_the_printed_spectrum_scale() {
+    let a = gap_real_part(0.01, Dissipation::Dvf2);
+    let b = gap_real_part(0.0025, Dissipation::Dvf2);
+    assert!((a - 5.567e-7).abs() < 2e-9, "{a:e}");
+    assert!((a / b - 16.0).abs() < 0.1, "{a:e} {b:e}");
+    let c = gap_real_part(0.01, Dissipation::Dvf1);
+    let d = gap_real_part(0.0025, Dissipation::Dvf1);
+    assert!((c - 7.720e-3).abs() < 1e-5, "{c:e}");
+    assert!((c / d - 1.0).abs() < 1e-3, "{c:e} {d:e}");
+    // in the EM-region eq. (dvf1) damps too: negative real parts
+    let (p, _) = spectrum_sweep_with(&Vehicle::numparams(), &[0.5], 0.05, 0.01, Dissipation::Dvf1);
+    assert!(p[0].max_re < -1e-3, "{}", p[0].max_re);
+}
+
+/// eq. (dvf1) (not L-preserving, linear in p) destroys the gap equilibrium within a few
+/// hundred time units (~100-150 periods, 1/2000 of the paper's 3e5), for all five initial
+/// data of the top of Figure numeric-stabustab, with Delta H ~ -.14 at r = .5. (With eq.
+/// (dvf2) the same runs need more than 5 times the paper's length: see the next test.)
+#[test]
+fn dvf1_gap_runs_blow_up_within_a_few_hundred_time_units() {
+    let v = Vehicle::numparams();
+    let c = AtomicU64::new(0);
+    for (_, spec) in stabustab_specs(&v, 1.0, STABUSTAB_DT, 10)
+        .into_iter()
+        .filter(|s| s.0.panel == "gap")
+    {
+        let spec = RunSpec {
+            steps: (1000.0 / STABUSTAB_DT) as u64,
+            dissipation: Dissipation::Dvf1,
+            ..spec
+        };
+        let r = run(&v, &spec, &c).unwrap();
+        let t = r.stopped_at.expect("r > .5");
+        assert!(t > 300.0 && t < 600.0, "k: q1 = {}: t = {t}", spec.q1);
+        assert!(r.final_delta_h < -0.13 && r.final_delta_h > -0.15);
+    }
+}
+
+/// eq. (dvf2), top of Figure numeric-stabustab at k = 1: the gap run does reach r = .5
+/// (with Delta H = -.1325, the printed energy axis goes to -.12), at a time that scales
+/// exactly like 1/eps: eps t(r = .5) = 2.725e5, i.e. t = 5.45e6 = 1.53e6 periods at the
+/// paper's eps = .05, 5.1 times the paper's 3e5 periods. (Checked at the paper's eps too:
+/// t = 5.4492e6; an independent RK4 of X_H + eps R at eps = 5 gives 5.4546e4.) About 3 s in
+/// release mode.
+#[test]
+#[cfg_attr(debug_assertions, ignore)]
+fn dvf2_gap_run_reaches_half_at_a_time_proportional_to_one_over_eps() {
+    let v = Vehicle::numparams();
+    let base = stabustab_specs(&v, 1.0, STABUSTAB_DT, 10)[0].1;
+    let t_stop = |eps: f64| {
+        let spec = RunSpec {
+            eps,
+            steps: (3e5 / eps / STABUSTAB_DT) as u64,
+            ..base
+        };
+        let r = run(&v, &spec, &AtomicU64::new(0)).unwrap();
+        assert!(
+            (r.final_delta_h + 0.1325).abs() < 1e-3,
+            "{}",
+            r.final_delta_h
+        );
+        r.stopped_at.expect("r > .5")
+    };
+    let (a, b) = (5.0 * t_stop(5.0), 2.0 * t_stop(2.0));
+    assert!((a / 2.725e5 - 1.0).abs() < 0.005, "{a}");
+    assert!((a / b - 1.0).abs() < 0.005, "{a} {b}");
+    // at eps = .05 that is 5.1 times the paper's run length
+    let paper = PERIODS_GAP * period(&v, 1.5);
+    assert!(a / 0.05 > 5.0 * paper, "{} vs {paper}", a / 0.05);
 }
