@@ -86,12 +86,7 @@ pub fn normalize<S: Scalar>(
     omega1: &S,
     omega2: &S,
 ) -> Result<Normalized<S>, Error> {
-    let big_omega = omega1.sub(omega2);
-    if big_omega.is_zero() {
-        return Err(Error::DivisionByZero(
-            "omega1 = omega2: the normal form is resonant".into(),
-        ));
-    }
+    let big_omega = frequency_difference(omega1, omega2)?;
     let h = reduce(h);
     let Some(he) = crate::reversible::to_even(&h) else {
         return normalize_general(&h, n, omega1, omega2);
@@ -150,6 +145,17 @@ fn normalize_rat<S: Scalar>(
     })
 }
 
+/// `omega1 - omega2`, the one divisor of the homological equation; zero is resonance.
+fn frequency_difference<S: Scalar>(omega1: &S, omega2: &S) -> Result<S, Error> {
+    let d = omega1.sub(omega2);
+    if d.is_zero() {
+        return Err(Error::DivisionByZero(
+            "omega1 = omega2: the normal form is resonant".into(),
+        ));
+    }
+    Ok(d)
+}
+
 /// [`normalize`] for any Hamiltonian in the invariants: brackets by
 /// [`crate::invariants::bracket`], the homological equation by [`crate::homological::solve`].
 pub fn normalize_general<S: Scalar>(
@@ -158,12 +164,7 @@ pub fn normalize_general<S: Scalar>(
     omega1: &S,
     omega2: &S,
 ) -> Result<Normalized<S>, Error> {
-    let big_omega = omega1.sub(omega2);
-    if big_omega.is_zero() {
-        return Err(Error::DivisionByZero(
-            "omega1 = omega2: the normal form is resonant".into(),
-        ));
-    }
+    let big_omega = frequency_difference(omega1, omega2)?;
     let mut parts = split(&reduce(h), n);
     let mut gens = vec![MPoly::zero(h.vars()); n as usize + 1];
     for k in 2..=n {
