@@ -88,9 +88,9 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         return Err("--generators is available with --format text or json".into());
     }
     let text = match &a.at {
-        // the generating functions come from the direct route; the consolidated one is faster
         None if a.generators => with_generators(
-            &kamnf_birkhoff::symbolic(a.order).map_err(|e| e.to_string())?,
+            &kamnf_birkhoff::consolidate::symbolic_fast_with_generators(a.order)
+                .map_err(|e| e.to_string())?,
             None,
             a.format,
         ),

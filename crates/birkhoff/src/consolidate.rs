@@ -144,8 +144,19 @@ pub fn even_hamiltonian(n: u32) -> MPoly<Rat> {
     h.truncate_weighted(&[1, 1, 1, 0, 0], n as u64)
 }
 
-/// The symbolic normal form through H_{2N}, by the consolidated route.
+/// The symbolic normal form through H_{2N}, by the consolidated route (without generating
+/// functions: converting them to [`Param`] costs far more than the normal form itself; see
+/// [`symbolic_fast_with_generators`]).
 pub fn symbolic_fast(n: u32) -> Result<NormalForm<Param>, Error> {
+    consolidated(n, false)
+}
+
+/// [`symbolic_fast`] with the generating functions of every step, in (w1, w2, v3, v4).
+pub fn symbolic_fast_with_generators(n: u32) -> Result<NormalForm<Param>, Error> {
+    consolidated(n, true)
+}
+
+fn consolidated(n: u32, with_generators: bool) -> Result<NormalForm<Param>, Error> {
     if !(2..=MAX_ORDER).contains(&n) {
         return Err(Error::Parse(format!(
             "order {n} is out of range 2..={MAX_ORDER}"
@@ -156,15 +167,39 @@ pub fn symbolic_fast(n: u32) -> Result<NormalForm<Param>, Error> {
     let parts: Vec<MPoly<Rat>> = (0..=n).map(|d| h.weighted_part(&w, d as u64)).collect();
     // (omega1 - omega2)/F = 4 G^2 = 4
     let parts: Vec<ZPart> = parts.iter().map(ZPart::from_rat).collect();
-    let (h, _) = crate::reversible::normalize(&parts, |p| p.scale_frac(1, 4));
+    let (h, g) = crate::reversible::normalize(&parts, |p| p.scale_frac(1, 4));
     let p = Params::symbolic();
     Ok(NormalForm {
         order: n,
         omega1: p.omega1(),
         omega2: p.omega2(),
         h: to_param(&h)?,
-        generators: Vec::new(),
+        generators: if with_generators {
+            generators_to_param(&g)?
+        } else {
+            Vec::new()
+        },
     })
+}
+
+/// The generating functions `G_k = v3 g_k` of the consolidated route as polynomials in
+/// (w1, w2, v3, v4) with [`Param`] coefficients. Time scaling leaves generating functions
+/// unchanged (those of `c H` are those of `H`), and `G_k` scales as `s^(2k-2)` when (f1, f2,
+/// mu) scales by s; so the term `c w^a v3^b v4^e F^i m^j` (at G = 1, m = mu/F) is
+/// `c F^(i-j) G^(2k-2-i) mu^j w^a v3^b v4^e`.
+fn generators_to_param(g: &[ZPart]) -> Result<Vec<MPoly<Param>>, Error> {
+    let odd: Vec<ZPart> = g
+        .iter()
+        .map(|gk| ZPart::from_rat(&crate::reversible::odd_to_invariants(&gk.to_rat(), &vars())))
+        .collect();
+    to_param_with(
+        &odd,
+        &[W1, W2, V3, V4],
+        F,
+        M,
+        |k, i, j| (i - j, 2 * k - 2 - i),
+        &crate::invariants::vars(),
+    )
 }
 
 /// `(exponent of F, exponent of m, coefficient)` of one term at G = 1.
@@ -177,6 +212,27 @@ type Term<'a> = (i64, i64, &'a Int);
 /// denominator once, so it is canonical as constructed (no cancellation is attempted beyond
 /// the one check [`Param::div_factor`] makes).
 pub fn to_param(h: &[ZPart]) -> Result<Vec<MPoly<Param>>, Error> {
+    to_param_with(
+        h,
+        &[W1, W2],
+        EF,
+        EM,
+        |d, i, j| (1 + i - j, 2 * d - i),
+        &w_vars(),
+    )
+}
+
+/// [`to_param`] for any polynomials at G = 1: the exponents at `key` make the monomial in
+/// `out_vars`, those at `f` and `m` the powers of F and m, and `exps(d, i, j)` gives the
+/// powers of F and G of a term `F^i m^j` of entry d.
+fn to_param_with(
+    h: &[ZPart],
+    key: &[usize],
+    f: usize,
+    m: usize,
+    exps: impl Fn(i64, i64, i64) -> (i64, i64),
+    out_vars: &Arc<Vars>,
+) -> Result<Vec<MPoly<Param>>, Error> {
     let space = ParamSpace::standard();
     let pv = space.vars().clone();
     let x = |i| MPoly::<Int>::var(&pv, i);
@@ -184,23 +240,20 @@ pub fn to_param(h: &[ZPart]) -> Result<Vec<MPoly<Param>>, Error> {
     let mut fpow = vec![MPoly::one(&pv)];
     let mut gpow = vec![MPoly::one(&pv)];
     let mut fg: std::collections::HashMap<(usize, usize), MPoly<Int>> = Default::default();
-    let wv = w_vars();
     let mut out = Vec::new();
     for (d, part) in h.iter().enumerate() {
         let den = part.denom();
-        // (w1, w2) -> [(i, j, c)]
-        let mut by_w: BTreeMap<(u32, u32), Vec<Term<'_>>> = BTreeMap::new();
+        // monomial -> [(i, j, c)]
+        let mut by_w: BTreeMap<Vec<u32>, Vec<Term<'_>>> = BTreeMap::new();
         for (e, c) in part.numer().terms() {
-            debug_assert!(e[crate::reversible::V4] == 0);
-            by_w.entry((e[W1], e[W2]))
+            by_w.entry(key.iter().map(|&k| e[k]).collect())
                 .or_default()
-                .push((e[EF] as i64, e[EM] as i64, c));
+                .push((e[f] as i64, e[m] as i64, c));
         }
         let mut terms = Vec::new();
-        for ((a1, a2), cs) in by_w {
-            // exponents of F and G before clearing: 1 + i - j and 2d - i
-            let ef = |&(i, j, _): &(i64, i64, &Int)| 1 + i - j;
-            let eg = |&(i, _, _): &(i64, i64, &Int)| 2 * d as i64 - i;
+        for (mono, cs) in by_w {
+            let ef = |&(i, j, _): &(i64, i64, &Int)| exps(d as i64, i, j).0;
+            let eg = |&(i, j, _): &(i64, i64, &Int)| exps(d as i64, i, j).1;
             let fs = cs.iter().map(ef).min().expect("a term").min(0);
             let gs = cs.iter().map(eg).min().expect("a term").min(0);
             // clear negative exponents only: multiply through by F^-fs G^-gs
@@ -243,9 +296,9 @@ pub fn to_param(h: &[ZPart]) -> Result<Vec<MPoly<Param>>, Error> {
             if gs < 0 {
                 c = c.div_factor(1, (-gs) as u32);
             }
-            terms.push((vec![a1, a2], c));
+            terms.push((mono, c));
         }
-        out.push(MPoly::from_terms(&wv, terms)?);
+        out.push(MPoly::from_terms(out_vars, terms)?);
     }
     Ok(out)
 }

@@ -79,3 +79,20 @@ fn consolidated_route_equals_the_direct_symbolic_route_to_h16() {
         assert_eq!(direct.h, fast.h, "order {n}");
     }
 }
+
+#[test]
+fn consolidated_route_returns_the_direct_routes_generating_functions() {
+    for n in 2..=4 {
+        let direct = symbolic(n).unwrap();
+        let fast = kamnf_birkhoff::consolidate::symbolic_fast_with_generators(n).unwrap();
+        assert_eq!(direct.generators.len(), fast.generators.len());
+        for k in 2..=n as usize {
+            assert_eq!(
+                direct.generators[k],
+                fast.generators[k],
+                "G{} at order {n}",
+                2 * k
+            );
+        }
+    }
+}
