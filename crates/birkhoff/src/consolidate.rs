@@ -69,23 +69,14 @@ pub fn scaled_hamiltonian(n: u32) -> MPoly<Rat> {
     let sigma = (x(W1) + x(W2) - x(V4)).scale(&Rat::from(2));
     let tau = (x(V3) * f.clone()).scale(&Rat::from(-4));
     let lambda = ((x(W2) - x(W1)) * f.clone()).scale(&Rat::from(4));
-    let order = n as usize + 1;
-    let one = Series::<Rat>::one(order);
-    let sq = one
-        .sub(&Series::var(order))
-        .sqrt()
-        .expect("constant term 1");
-    let fs = one.add(&sq).inv().expect("constant term 2");
-    let mut g = sq.coeffs().to_vec();
-    g[0] = Rat::zero();
-    g[1] = g[1].add(&r("1/2"));
+    let (fs, gs) = crate::hamiltonian::series::<Rat>(n as usize);
     let ff = substitute(&fs, &rho, n);
     let kinetic = cut(sigma - cut(&ff * &lambda).scale(&Rat::from(2))
         + cut(cut(&ff * &ff) * rho.clone())
         - &tau * &tau);
     // f1 f2 rho / (2 F^2) = (F^2 - 1)(w1 + w2 + v4) at G = 1
     let pot = (&f * &f - MPoly::one(&v)) * (x(W1) + x(W2) + x(V4));
-    let grav = substitute(&Series::new(g), &rho, n) * x(M);
+    let grav = substitute(&gs, &rho, n) * x(M);
     reduce(&(kinetic.scale(&r("1/2")) - pot + grav))
 }
 
@@ -106,17 +97,9 @@ const EM: usize = 4;
 pub fn even_hamiltonian(n: u32) -> MPoly<Rat> {
     let v = even_vars();
     let x = |i| MPoly::<Rat>::var(&v, i);
-    let order = n as usize + 1;
-    let one = Series::<Rat>::one(order);
-    let sq = one
-        .sub(&Series::var(order))
-        .sqrt()
-        .expect("constant term 1");
-    let fs = one.add(&sq).inv().expect("constant term 2");
-    let f2t = fs.mul(&fs).mul(&Series::var(order));
-    let mut g = sq.coeffs().to_vec();
-    g[0] = Rat::zero();
-    g[1] = g[1].add(&r("1/2"));
+    let (fs, gs) = crate::hamiltonian::series::<Rat>(n as usize);
+    let f2t = fs.mul(&fs).mul(&Series::var(n as usize + 1));
+    let g = gs.coeffs();
     let (w1, w2, v4, f, m) = (x(W1), x(W2), x(crate::reversible::V4), x(EF), x(EM));
     let s = &w1 + &w2 + v4.clone();
     let lambda = (&w2 - &w1).mul(&f).scale(&Rat::from(4));

@@ -14,8 +14,9 @@ use crate::scalar::{Params, Scalar};
 use kamnf_poly::{Error, MPoly, Rat, Ring, Series, Vars};
 use std::sync::Arc;
 
-/// Series of f(t) = 1/(1 + sqrt(1 - t)) and of sqrt(1 - t) - 1 + t/2, to `t^n`.
-fn series<S: Scalar>(n: usize) -> (Series<S>, Series<S>) {
+/// Series of f(t) = 1/(1 + sqrt(1 - t)) and of sqrt(1 - t) - 1 + t/2, to `t^n`: the two
+/// non-polynomial pieces of eq. (HamToBeNormaled), in t = |q|^2.
+pub fn series<S: Scalar>(n: usize) -> (Series<S>, Series<S>) {
     let one = Series::<Rat>::one(n + 1);
     let s = one
         .sub(&Series::var(n + 1))

@@ -521,17 +521,20 @@ mod tests {
         out
     }
 
+    /// Integer terms in descending order from (exponents, coefficient) pairs.
+    fn sorted_terms<const N: usize>(l: &Layout, v: &[([u32; N], i64)]) -> (Vec<u64>, Vec<Int>) {
+        let mut t: Vec<(u64, Int)> = v
+            .iter()
+            .map(|(e, c)| (l.pack(e).unwrap(), Int::from(*c)))
+            .collect();
+        t.sort_by_key(|x| Reverse(x.0));
+        t.into_iter().unzip()
+    }
+
     #[test]
     fn dense_and_heap_agree_with_naive() {
         let l = Layout::new(3).unwrap();
-        let mk = |v: &[([u32; 3], i64)]| {
-            let mut t: Vec<(u64, Int)> = v
-                .iter()
-                .map(|(e, c)| (l.pack(e).unwrap(), Int::from(*c)))
-                .collect();
-            t.sort_by_key(|x| Reverse(x.0));
-            t.into_iter().unzip::<u64, Int, Vec<u64>, Vec<Int>>()
-        };
+        let mk = |v: &[([u32; 3], i64)]| sorted_terms(&l, v);
         let a = mk(&[
             ([2, 0, 1], 3),
             ([1, 1, 0], -2),
@@ -557,14 +560,7 @@ mod tests {
     fn homogeneous_blocks_agree_with_naive() {
         // homogeneous of degrees 3 and 2 in (x0, x1, x2), any degree in x3
         let l = Layout::new(4).unwrap();
-        let mk = |v: &[([u32; 4], i64)]| {
-            let mut t: Vec<(u64, Int)> = v
-                .iter()
-                .map(|(e, c)| (l.pack(e).unwrap(), Int::from(*c)))
-                .collect();
-            t.sort_by_key(|x| Reverse(x.0));
-            t.into_iter().unzip::<u64, Int, Vec<u64>, Vec<Int>>()
-        };
+        let mk = |v: &[([u32; 4], i64)]| sorted_terms(&l, v);
         let a = mk(&[
             ([3, 0, 0, 1], 2),
             ([1, 1, 1, 0], -3),
