@@ -109,3 +109,25 @@ fn generating_functions_on_request() {
     assert_eq!(v["generators"]["4"], "128*w1*v3 + 64*w2*v3 + 40*v3*v4");
     assert_one_line_error(&["normal-form", "--generators", "--format", "latex"]);
 }
+
+#[test]
+fn errata_text_is_plain_text_with_each_record_verbatim() {
+    let (code, out, _) = kamnf(&["errata"]);
+    assert_eq!(code, 0);
+    assert!(
+        !out.contains("\\allowbreak") && !out.contains("\\textasciicircum"),
+        "{out}"
+    );
+    let (_, json, _) = kamnf(&["errata", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    for e in v.as_array().unwrap() {
+        for k in ["item", "printed", "computed", "explanation"] {
+            let s = e[k].as_str().unwrap();
+            assert!(out.contains(s), "{k} {s:?} missing from the text output");
+        }
+    }
+    assert!(
+        out.contains("Prop. prop:SO2Rred"),
+        "the Kirchhoff errata are listed"
+    );
+}

@@ -14,11 +14,12 @@ pub struct Args {
 }
 
 /// All errata, in the paper's order: the normal form (steps 2-3; step 4 has none), then
-/// eq. (nfpers) and Table nf-ok-table.
+/// eq. (nfpers) and Table nf-ok-table, then the Kirchhoff model.
 pub fn collect() -> Result<Vec<Erratum>, String> {
     let nf = kamnf_birkhoff::consolidate::symbolic_fast(4).map_err(|e| e.to_string())?;
     let mut list = normal_form_errata(&nf).map_err(|e| e.to_string())?;
     list.extend(kamnf_periodcheck::paper::disagreements()?);
+    list.extend(kamnf_kirchhoff::paper::disagreements());
     Ok(list)
 }
 
@@ -43,8 +44,8 @@ pub fn text(list: &[Erratum]) -> String {
             i + 1,
             e.item,
             e.kind,
-            tex_breakable(&e.printed),
-            tex_breakable(&e.computed),
+            e.printed,
+            e.computed,
             e.explanation
         ));
     }

@@ -2,6 +2,9 @@
 //! "Application to the Kirchhoff model" (sec:appl) and Section "Numerics" (sec:numerics) of
 //! Patrick, Roberts & Wulff.
 //!
+//! * [`body`]: the unreduced model in body variables, eq. (HamUWV) and eq. (Kirchhoff), and the
+//!   chart to the reduced coordinates: the second route to eq. (HamRed);
+//! * [`paper`]: where the printed Section "Application to the Kirchhoff model" disagrees;
 //! * [`params`]: the physical parameters, eq. (param), and F_p, F_q, F_l of eq. (Fdef);
 //! * [`spectrum`]: the eigenvalues of eq. (redevals), C1, C2 and the critical P_e;
 //! * [`classify`]: Theorem th:KirStabCond and Theorem Th:KAMUWV (twist at the vehicle);
@@ -27,12 +30,14 @@
 //! assert_eq!(region(&em), Region::Em);
 //! ```
 
+pub mod body;
 pub mod classify;
 pub mod dissipation;
 pub mod dual;
 pub mod equilibria;
 pub mod experiments;
 pub mod hamiltonian;
+pub mod paper;
 pub mod params;
 pub mod spectrum;
 pub mod splitting;

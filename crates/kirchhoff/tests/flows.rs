@@ -4,26 +4,14 @@
 //! properties of the composed method: second order, symplectic at eps = 0, and conservation
 //! of q1 p2 - q2 p1 at vertical nu.
 
+mod common;
+
+use common::rk4;
 use kamnf_kirchhoff::dissipation::{self, Dissipation};
 use kamnf_kirchhoff::dual::Dual;
 use kamnf_kirchhoff::hamiltonian::{hamiltonian_field, Kirchhoff, State};
 use kamnf_kirchhoff::splitting::{flow_h0, flow_h1, flow_h2, flow_h3, Splitting};
 use kamnf_kirchhoff::Vehicle;
-
-/// Classical RK4 with n steps: the reference integrator.
-fn rk4(f: &dyn Fn(State) -> State, x: State, t: f64, n: usize) -> State {
-    let h = t / n as f64;
-    let add = |a: State, b: State, s: f64| -> State { std::array::from_fn(|i| a[i] + s * b[i]) };
-    let mut x = x;
-    for _ in 0..n {
-        let k1 = f(x);
-        let k2 = f(add(x, k1, h / 2.0));
-        let k3 = f(add(x, k2, h / 2.0));
-        let k4 = f(add(x, k3, h));
-        x = std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
-    }
-    x
-}
 
 fn dist(a: State, b: State) -> f64 {
     (0..4).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max)
