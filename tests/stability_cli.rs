@@ -92,6 +92,10 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
         &["simulate", "--Pe", "1.5", "--dt", "-0.1"],
         "not a positive time step",
     );
+    one_line_error(
+        &["simulate", "--Pe", "1.5", "--eps", "-0.05"],
+        "eps = -0.05 is negative",
+    );
 }
 
 #[test]

@@ -51,7 +51,7 @@ pub struct RunSpec {
 }
 
 impl RunSpec {
-    /// Checks what a user can get wrong: dt > 0, r < 1, finite values.
+    /// Checks what a user can get wrong: dt > 0, r < 1, eps >= 0, finite values.
     pub fn validate(&self) -> Result<(), String> {
         if !(self.dt > 0.0 && self.dt.is_finite()) {
             return Err(format!("time step {} is not positive", self.dt));
@@ -65,6 +65,12 @@ impl RunSpec {
             if !v.is_finite() {
                 return Err(format!("{n} = {v} is not a finite number"));
             }
+        }
+        if self.eps < 0.0 {
+            return Err(format!(
+                "eps = {} is negative: eps R of eq. (dvf2) dissipates only for eps >= 0",
+                self.eps
+            ));
         }
         if self.q1.abs() >= 1.0 {
             return Err(format!(
