@@ -1880,6 +1880,9 @@ fn display_gauss_and_float() {
     assert_eq!(latex_name("ab"), "\\mathit{ab}");
     assert_eq!(latex_name("a_b"), "\\mathit{a\\_b}");
     assert_eq!(latex_name("x12"), "x_{12}");
+    assert_eq!(latex_name("x_1"), "x_{1}");
+    assert_eq!(latex_name("omega_2"), "\\omega_{2}");
+    assert_eq!(latex_name("_1"), "\\__{1}");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -2089,4 +2092,14 @@ fn wrong_arity() {
         f
     );
     assert_eq!(f.eval_f64(&[0.5, 0.25]).unwrap(), 0.75);
+}
+
+#[test]
+fn substitute_refuses_a_variable_the_ring_does_not_have() {
+    let vars = Vars::new(&["x", "y"]).unwrap();
+    let f = MPoly::<Rat>::var(&vars, 0).add(&MPoly::var(&vars, 1));
+    let g = MPoly::<Rat>::var(&vars, 1);
+    assert!(f.substitute(1, &g).is_ok());
+    let e = f.substitute(2, &g).unwrap_err().to_string();
+    assert!(e.contains("#2") && e.contains("x, y"), "{e}");
 }

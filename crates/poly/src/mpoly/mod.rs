@@ -458,7 +458,8 @@ impl<R: Ring> MPoly<R> {
             |a, b| a.add(b),
         ))
     }
-    /// Evaluation in any ring `S` that the coefficients map into (e.g. `f64`).
+    /// Evaluation in any ring `S` that the coefficients map into (e.g. `f64`), summing the
+    /// terms in order.
     fn eval_with<S: Clone>(
         &self,
         point: &[S],
@@ -467,6 +468,21 @@ impl<R: Ring> MPoly<R> {
         mul: impl Fn(&S, &S) -> S,
         add: impl Fn(&S, &S) -> S,
     ) -> S {
+        let terms = self.terms_at(point, &embed, one, mul);
+        let mut it = terms.into_iter();
+        match it.next() {
+            None => embed(&R::zero()),
+            Some(first) => it.fold(first, |a, t| add(&a, &t)),
+        }
+    }
+    /// Each term c m(point), in the order of the terms; powers of the point are built once.
+    fn terms_at<S: Clone>(
+        &self,
+        point: &[S],
+        embed: &impl Fn(&R) -> S,
+        one: S,
+        mul: impl Fn(&S, &S) -> S,
+    ) -> Vec<S> {
         let l = &self.vars.layout;
         let n = self.vars.len();
         let maxd: Vec<u32> = (0..n).map(|i| self.degree_in(i).unwrap_or(0)).collect();
@@ -481,21 +497,20 @@ impl<R: Ring> MPoly<R> {
                 v
             })
             .collect();
-        let mut acc: Option<S> = None;
-        for (&m, c) in self.exps.iter().zip(&self.coeffs) {
-            let mut t = embed(c);
-            for (i, p) in powers.iter().enumerate() {
-                let e = l.exp(m, i) as usize;
-                if e > 0 {
-                    t = mul(&t, &p[e]);
+        self.exps
+            .iter()
+            .zip(&self.coeffs)
+            .map(|(&m, c)| {
+                let mut t = embed(c);
+                for (i, p) in powers.iter().enumerate() {
+                    let e = l.exp(m, i) as usize;
+                    if e > 0 {
+                        t = mul(&t, &p[e]);
+                    }
                 }
-            }
-            acc = Some(match acc {
-                None => t,
-                Some(a) => add(&a, &t),
-            });
-        }
-        acc.unwrap_or_else(|| embed(&R::zero()))
+                t
+            })
+            .collect()
     }
     /// Substitutes polynomials (in any one common ring of variables) for every variable.
     pub fn compose(&self, images: &[MPoly<R>]) -> Result<MPoly<R>, Error> {
@@ -507,20 +522,39 @@ impl<R: Ring> MPoly<R> {
             .find(|p| !p.is_constant())
             .map(|p| p.vars.clone())
             .unwrap_or_else(|| self.vars.clone());
-        let zero = MPoly::zero(&target);
         let one = MPoly::one(&target);
-        Ok(self
-            .eval_with(
-                images,
-                |c| MPoly::constant(&target, c.clone()),
-                one,
-                |a, b| a.mul(b),
-                |a, b| a.add(b),
-            )
-            .add(&zero))
+        let embed = |c: &R| MPoly::constant(&target, c.clone());
+        // Pairwise summation: each merge is of parts of similar size, so summing n terms
+        // costs O(total log n) rather than O(total n) for a running sum.
+        let mut parts = self.terms_at(images, &embed, one, |a, b| a.mul(b));
+        if parts.is_empty() {
+            return Ok(MPoly::zero(&target));
+        }
+        while parts.len() > 1 {
+            let mut next = Vec::with_capacity(parts.len().div_ceil(2));
+            let mut it = parts.into_iter();
+            while let Some(a) = it.next() {
+                next.push(match it.next() {
+                    Some(b) => a.add(&b),
+                    None => a,
+                });
+            }
+            parts = next;
+        }
+        Ok(parts
+            .pop()
+            .expect("one part left")
+            .add(&MPoly::zero(&target)))
     }
-    /// Substitutes `p` for variable `var`, keeping the other variables.
+    /// Substitutes `p` for variable `var`, keeping the other variables; a `var` the ring does
+    /// not have is an error (not a silent no-op).
     pub fn substitute(&self, var: usize, p: &MPoly<R>) -> Result<MPoly<R>, Error> {
+        if var >= self.vars.len() {
+            return Err(Error::UnknownVariable(
+                format!("#{var}"),
+                self.vars.names.join(", "),
+            ));
+        }
         let images: Vec<MPoly<R>> = (0..self.vars.len())
             .map(|i| {
                 if i == var {

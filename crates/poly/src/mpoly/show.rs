@@ -51,12 +51,17 @@ const GREEK: &[&str] = &[
 pub fn latex_name(name: &str) -> String {
     let cut = name.trim_end_matches(|c: char| c.is_ascii_digit()).len();
     let (base, digits) = name.split_at(cut);
+    // "x_1" is x with subscript 1, like "x1".
+    let base = match base.strip_suffix('_') {
+        Some(b) if !digits.is_empty() && !b.is_empty() => b,
+        _ => base,
+    };
     let base = if GREEK.contains(&base) {
         format!("\\{base}")
     } else if base.len() > 1 {
         format!("\\mathit{{{}}}", base.replace('_', "\\_"))
     } else {
-        base.to_string()
+        base.replace('_', "\\_")
     };
     if digits.is_empty() {
         base
