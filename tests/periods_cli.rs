@@ -1,7 +1,7 @@
 //! `kamnf periods` end to end: the JSON contract and the one-line errors.
 
 mod common;
-use common::{assert_one_line_error, kamnf};
+use common::{assert_one_line_error, assert_png, kamnf};
 
 #[test]
 fn json_rows_carry_every_order() {
@@ -28,6 +28,35 @@ fn json_rows_carry_every_order() {
     let r10: f64 = rows[0]["r"]["10"].as_str().unwrap().parse().unwrap();
     assert!((r10 - 10.0).abs() < 0.3, "{r10}");
     assert!(!out.contains("NaN") && !out.contains("inf"));
+}
+
+#[test]
+fn plots_are_svg_or_png_by_the_extension() {
+    let dir = std::env::temp_dir().join(format!("kamnf-periods-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (png, svg) = (dir.join("p.png"), dir.join("p.svg"));
+    for f in [&png, &svg] {
+        let (code, _, err) = kamnf(&["periods", "--plot", f.to_str().unwrap()]);
+        assert_eq!(code, 0, "{err}");
+    }
+    // twice the SVG's 640 x 480
+    assert_eq!(assert_png(&png), (1280, 960));
+    let s = std::fs::read_to_string(&svg).unwrap();
+    assert!(s.starts_with("<svg") && s.contains("slope 8"));
+    // the same bytes on every run
+    let first = std::fs::read(&png).unwrap();
+    kamnf(&["periods", "--plot", png.to_str().unwrap()]);
+    assert!(std::fs::read(&png).unwrap() == first);
+    // any other extension: refused before anything is computed or written
+    let pdf = dir.join("p.pdf");
+    let err = assert_one_line_error(&["periods", "--plot", pdf.to_str().unwrap()]);
+    assert!(
+        err.contains("--plot") && err.contains(".svg or .png"),
+        "{err}"
+    );
+    assert!(!pdf.exists());
+    assert_one_line_error(&["periods", "--plot", dir.join("noext").to_str().unwrap()]);
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! The default run: every step checked, the same bytes every time, the documented sections.
 
 mod common;
-use common::{assert_one_line_error, kamnf};
+use common::{assert_one_line_error, assert_png, kamnf};
 
 #[test]
 fn default_run_is_the_report_and_every_check_holds() {
@@ -46,11 +46,12 @@ fn json_has_every_section_and_out_writes_files() {
         .unwrap()
         .iter()
         .all(|c| c["ok"] == true && c["seconds"].is_number()));
-    for f in ["report.tex", "report.json", "periods.svg"] {
+    for f in ["report.tex", "report.json", "periods.svg", "periods.png"] {
         assert!(dir.join(f).exists(), "{f}");
     }
     let svg = std::fs::read_to_string(dir.join("periods.svg")).unwrap();
     assert!(svg.starts_with("<svg"));
+    assert_eq!(assert_png(&dir.join("periods.png")), (1280, 960));
     std::fs::remove_dir_all(&dir).ok();
     assert_one_line_error(&["report", "--out", "/proc/kamnf-cannot-write-here"]);
 }

@@ -2,7 +2,7 @@
 //! (numparams), and the one-line exit-2 errors.
 
 mod common;
-use common::{assert_one_line_error, kamnf};
+use common::{assert_one_line_error, assert_png, kamnf};
 
 const NUMPARAMS: [&str; 16] = [
     "--I1", "4", "--I3", "1", "--M1", "1", "--M3", "0.5", "--m", "1", "--l", "1", "--g", "1",
@@ -59,6 +59,35 @@ fn sweep_prints_regions_and_plots() {
     }
     let s = std::fs::read_to_string(&svg).unwrap();
     assert!(s.starts_with("<svg") && s.contains("sqrt C1"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn sweep_plots_as_png_by_the_extension() {
+    let dir = std::env::temp_dir().join(format!("kamnf-stability-png-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let png = dir.join("r.png");
+    let (code, out, err) = kamnf(&[
+        "stability",
+        "--sweep-Pe",
+        "0:2.5:26",
+        "--plot",
+        png.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("plot written to"), "{out}");
+    // one column of two 460 x 300 panels under a 30-unit caption, at 2 pixels a unit
+    assert_eq!(assert_png(&png), (920, 1260));
+    let jpg = dir.join("r.jpg");
+    let err = assert_one_line_error(&[
+        "stability",
+        "--sweep-Pe",
+        "0:2.5:26",
+        "--plot",
+        jpg.to_str().unwrap(),
+    ]);
+    assert!(err.contains(".svg or .png"), "{err}");
+    assert!(!jpg.exists());
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -8,7 +8,7 @@ use kamnf_birkhoff::consolidate::symbolic_fast;
 use kamnf_birkhoff::normal_form::MAX_ORDER;
 use kamnf_periodcheck::float::{to_fixed, to_sci};
 use kamnf_periodcheck::nf_period::NfNumeric;
-use kamnf_periodcheck::plot::{svg, Series};
+use kamnf_periodcheck::plot::{figure, Series};
 use kamnf_periodcheck::reduced::Coords;
 use kamnf_periodcheck::table::{compute, Config, Table};
 use kamnf_periodcheck::{expr, Real, DD};
@@ -31,7 +31,7 @@ pub enum Precision {
 #[command(
     after_help = "Initial data: q = eps*q0 and u = eps*p0 in eq. (HamToBeNormaled) (this reproduces Table nf-ok-table).\n\
 Periods: T^nf_2i = 2 pi m / |dH/dw1 + dH/dw2| with m = 4(f1-f2)(f1+f2) (eq. (nfpers) prints the frequency).\n\n\
-Examples:\n  kamnf periods\n  kamnf periods --precision dd --format json\n  kamnf periods --f1 3 --f2 1 --mu 1/2 --orders 4,6,8,10 --plot periods.svg"
+Examples:\n  kamnf periods\n  kamnf periods --precision dd --format json\n  kamnf periods --f1 3 --f2 1 --mu 1/2 --orders 4,6,8,10 --plot periods.svg\n  kamnf periods --precision dd --plot periods.png"
 )]
 pub struct Args {
     /// f1 (> f2): a number or expression, e.g. sqrt(5)/2
@@ -62,7 +62,9 @@ pub struct Args {
     pub precision: Precision,
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
-    /// Write the log-log plot of |T^nf_2i - T| against eps to this SVG file
+    /// Write the log-log plot of |T^nf_2i - T| against eps to FILE: SVG or PNG, by its
+    /// extension (.svg, .png)
+    #[arg(value_name = "FILE")]
     #[arg(long)]
     pub plot: Option<std::path::PathBuf>,
 }
@@ -295,8 +297,8 @@ pub fn latex_body<R: Real>(t: &Table<R>) -> String {
     s
 }
 
-/// The log-log plot of |T^nf_2i - T|/T0 against eps, as SVG.
-pub fn plot<R: Real>(t: &Table<R>) -> String {
+/// The log-log plot of |T^nf_2i - T|/T0 against eps.
+pub fn plot<R: Real>(t: &Table<R>) -> kamnf_plot::Figure {
     let series: Vec<Series> = t
         .orders
         .iter()
@@ -310,7 +312,7 @@ pub fn plot<R: Real>(t: &Table<R>) -> String {
                 .collect(),
         })
         .collect();
-    svg(
+    figure(
         &series,
         &format!(
             "|T^nf_2i - T|/T0 against eps ({}), dashed: slope 2i",
@@ -334,12 +336,15 @@ fn run_in<R: Real>(a: &Args, orders: &[u32], h: &[MPoly<Param>]) -> Result<Strin
     }
     let t = t?;
     if let Some(path) = &a.plot {
-        std::fs::write(path, plot(&t)).map_err(|e| format!("--plot {}: {e}", path.display()))?;
+        plot(&t).save(path)?;
     }
     render(a, &t)
 }
 
 pub fn run(a: &Args) -> Result<Outcome, String> {
+    if let Some(path) = &a.plot {
+        kamnf_plot::Format::of(path).map_err(|e| format!("--plot {e}"))?;
+    }
     let orders = parse_orders(&a.orders)?;
     let n = (orders.iter().max().copied().unwrap_or(4) / 2).max(2);
     let nf = symbolic_fast(n).map_err(|e| e.to_string())?;

@@ -19,7 +19,8 @@ use std::time::Instant;
 pub struct Args {
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
-    /// Also write report.tex and report.json into this folder (created if missing).
+    /// Also write report.tex, report.json and the period plot periods.svg and periods.png
+    /// into this folder (created if missing).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Leave out the wall-clock times, so that the output is the same bytes on every run.
@@ -233,11 +234,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     ));
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).map_err(|e| format!("--out {}: {e}", dir.display()))?;
-        let plot = dir.join("periods.svg");
-        periods::run(&periods::Args {
-            plot: Some(plot),
-            ..periods_args.clone()
-        })?;
+        kamnf_plot::save_both(&periods::plot(&table), dir, "periods")?;
         for (name, body) in [("report.tex", &tex), ("report.json", &json(&value))] {
             let path = dir.join(name);
             std::fs::write(&path, body)

@@ -11,8 +11,8 @@ use kamnf_kirchhoff::experiments::{
     SpectrumPoint, Statement, Verdict,
 };
 use kamnf_kirchhoff::spectrum::critical;
-use kamnf_kirchhoff::svg::{figure, Panel, Series, Style};
 use kamnf_kirchhoff::Vehicle;
+use kamnf_plot::{save_both, Axis, Panel, Rule, Series};
 use serde::Serialize;
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -68,7 +68,8 @@ pub struct Args {
     /// run length as a fraction of the paper's (overrides the default 0.02 and --full)
     #[arg(long)]
     pub fraction: Option<f64>,
-    /// where numeric-stabustab.svg and numeric-transition.svg are written
+    /// where the figures are written, each as SVG and PNG: numeric-stabustab.svg/.png and
+    /// numeric-transition.svg/.png
     #[arg(long, default_value = ".")]
     pub out_dir: String,
     /// worker threads (default: all cores)
@@ -174,18 +175,17 @@ struct StabRun {
     result: RunResult,
 }
 
-fn write_file(dir: &str, name: &str, body: &str) -> Result<String, String> {
+/// Writes `dir/stem.svg` and `dir/stem.png`; the paths written.
+fn write_figure(dir: &str, stem: &str, f: &kamnf_plot::Figure) -> Result<Vec<String>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {dir}: {e}"))?;
-    let path = std::path::Path::new(dir).join(name);
-    std::fs::write(&path, body).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    Ok(path.display().to_string())
+    save_both(f, std::path::Path::new(dir), stem)
 }
 
 fn collect<T>(v: Vec<Result<T, String>>) -> Result<Vec<T>, String> {
     v.into_iter().collect()
 }
 
-fn stabustab_svg(runs: &[(Labelled, RunResult)], fraction: f64) -> String {
+fn stabustab_figure(runs: &[(Labelled, RunResult)], fraction: f64) -> kamnf_plot::Figure {
     let mut panels = Vec::new();
     for (panel, title) in [
         ("gap", "P_e = 1.5 (gap), eps = .05"),
@@ -194,27 +194,25 @@ fn stabustab_svg(runs: &[(Labelled, RunResult)], fraction: f64) -> String {
         let sel: Vec<&(Labelled, RunResult)> = runs.iter().filter(|r| r.0.panel == panel).collect();
         let series = |f: &dyn Fn(&(f64, f64, f64)) -> f64| -> Vec<Series> {
             sel.iter()
-                .map(|r| Series {
-                    label: r.0.label.clone(),
-                    points: r.1.samples.iter().map(|s| (s.0, f(s))).collect(),
-                    style: Style::Line,
+                .map(|r| {
+                    let pts = r.1.samples.iter().map(|s| (s.0, f(s))).collect();
+                    Series::line(&r.0.label, pts, 0.8)
                 })
                 .collect()
         };
         panels.push(Panel {
             title: format!("r(t), {title}"),
-            xlabel: "t".into(),
-            ylabel: "r".into(),
+            x: Axis::linear("t"),
+            y: Axis::linear("r").range(0.0, if panel == "gap" { 0.5 } else { 0.11 }),
             series: series(&|s| s.1),
-            yrange: Some((0.0, if panel == "gap" { 0.5 } else { 0.11 })),
-            ..Default::default()
+            ..Panel::default()
         });
         panels.push(Panel {
             title: format!("H(t) - H(0), {title}"),
-            xlabel: "t".into(),
-            ylabel: "Delta H".into(),
+            x: Axis::linear("t"),
+            y: Axis::linear("Delta H"),
             series: series(&|s| s.2),
-            ..Default::default()
+            ..Panel::default()
         });
     }
     let note = if fraction < 1.0 {
@@ -225,39 +223,36 @@ fn stabustab_svg(runs: &[(Labelled, RunResult)], fraction: f64) -> String {
     } else {
         String::new()
     };
-    figure(
+    kamnf_plot::Figure::grid(
         &format!(
             "Figure numeric-stabustab (eq. numparams, dt = {}){note}",
             runs.first().map_or(0.0, |r| r.1.spec.dt)
         ),
-        &panels,
+        panels,
         2,
     )
 }
 
-fn transition_svg(
+fn transition_figure(
     v: &Vehicle,
     runs: &[RunResult],
     spec: &[(f64, Vec<SpectrumPoint>)],
     fraction: f64,
-) -> String {
-    let mut vlines = Vec::new();
+) -> kamnf_plot::Figure {
+    let mut rules = Vec::new();
     let mut pe_c2 = PE_MAX;
     if let Some((c1, c2)) = critical(v, ex::SE) {
-        vlines.push((c1.sqrt(), "C1".to_string()));
-        vlines.push((c2.sqrt(), "C2".to_string()));
+        rules.push(Rule::vertical(c1.sqrt(), "C1"));
+        rules.push(Rule::vertical(c2.sqrt(), "C2"));
         pe_c2 = c2.sqrt();
     }
+    let pe_axis = || Axis::linear("P_e").range(0.0, PE_MAX);
     let re_series = |pts: &[SpectrumPoint]| -> Vec<Series> {
         (0..4)
-            .map(|i| Series {
-                label: if i == 0 {
-                    "Re lambda_i".into()
-                } else {
-                    String::new()
-                },
-                points: pts.iter().map(|p| (p.pe, p.eigenvalues[i].re)).collect(),
-                style: Style::Dots,
+            .map(|i| {
+                let label = if i == 0 { "Re lambda_i" } else { "" };
+                let p = pts.iter().map(|p| (p.pe, p.eigenvalues[i].re)).collect();
+                Series::dots(label, p, 1.6)
             })
             .collect()
     };
@@ -273,23 +268,21 @@ fn transition_svg(
     for (eps, pts) in spec {
         panels.push(Panel {
             title: format!("real parts, persisting equilibria, eps = {eps}"),
-            xlabel: "P_e".into(),
-            ylabel: "Re".into(),
+            x: pe_axis(),
+            y: Axis::linear("Re"),
             series: re_series(pts),
-            xrange: Some((0.0, PE_MAX)),
-            vlines: vlines.clone(),
-            ..Default::default()
+            rules: rules.clone(),
+            ..Panel::default()
         });
     }
     for (eps, pts) in spec {
         panels.push(Panel {
             title: format!("zoom of the real parts, eps = {eps}"),
-            xlabel: "P_e".into(),
-            ylabel: "Re".into(),
+            x: pe_axis(),
+            y: Axis::linear("Re").range(-1.2 * zoom, 1.2 * zoom),
             series: re_series(pts),
-            xrange: Some((0.0, PE_MAX)),
-            yrange: Some((-1.2 * zoom, 1.2 * zoom)),
-            vlines: vlines.clone(),
+            rules: rules.clone(),
+            ..Panel::default()
         });
     }
     for eps in [0.0, 0.05] {
@@ -300,16 +293,11 @@ fn transition_svg(
             .collect();
         panels.push(Panel {
             title: format!("max r over the run, eps = {eps}"),
-            xlabel: "P_e".into(),
-            ylabel: "max r".into(),
-            series: vec![Series {
-                label: "max r".into(),
-                points: pts,
-                style: Style::Line,
-            }],
-            xrange: Some((0.0, PE_MAX)),
-            yrange: Some((0.0, 0.55)),
-            vlines: vlines.clone(),
+            x: pe_axis(),
+            y: Axis::linear("max r").range(0.0, 0.55),
+            series: vec![Series::line("max r", pts, 0.8)],
+            rules: rules.clone(),
+            ..Panel::default()
         });
     }
     let note = if fraction < 1.0 {
@@ -317,9 +305,9 @@ fn transition_svg(
     } else {
         String::new()
     };
-    figure(
+    kamnf_plot::Figure::grid(
         &format!("Figure numeric-transition (runs: q1 = .0125, nu1 = .0025, 40 steps/period; spectra: nu1 = .01){note}"),
-        &panels,
+        panels,
         2,
     )
 }
@@ -431,10 +419,10 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             threads,
         });
         statements.extend(stabustab_statements(&runs, fraction));
-        files.push(write_file(
+        files.extend(write_figure(
             &a.out_dir,
-            "numeric-stabustab.svg",
-            &stabustab_svg(&runs, fraction),
+            "numeric-stabustab",
+            &stabustab_figure(&runs, fraction),
         )?);
         stab_out = runs
             .into_iter()
@@ -480,10 +468,10 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             threads,
         });
         statements.extend(transition_statements(&v, &runs, fraction));
-        files.push(write_file(
+        files.extend(write_figure(
             &a.out_dir,
-            "numeric-transition.svg",
-            &transition_svg(&v, &runs, &spec, fraction),
+            "numeric-transition",
+            &transition_figure(&v, &runs, &spec, fraction),
         )?);
         trans_out = runs;
         spec_out = spec.into_iter().flat_map(|s| s.1).collect();

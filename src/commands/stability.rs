@@ -6,14 +6,14 @@ use crate::Outcome;
 use kamnf_kirchhoff::classify::{classify, Classification, Region, TwistDeterminants};
 use kamnf_kirchhoff::experiments::grid;
 use kamnf_kirchhoff::spectrum::{critical, Equilibrium};
-use kamnf_kirchhoff::svg::{figure, Panel, Series, Style};
 use kamnf_kirchhoff::Vehicle;
+use kamnf_plot::{Axis, Figure, Panel, Rule, Series};
 use serde::Serialize;
 
 #[derive(clap::Args, Clone, Debug)]
 #[command(
     after_help = "Defaults are the values of eq. (numparams) (I3, which the paper does not give and which does not enter, is 1).\n\n\
-Examples:\n  kamnf stability --Pe 1.5\n  kamnf stability --I1 4 --I3 1 --M1 1 --M3 0.5 --m 1 --l 1 --g 1 --Se 6 --Pe 0.5 --format json\n  kamnf stability --sweep-Pe 0:2.5:26 --plot regions.svg"
+Examples:\n  kamnf stability --Pe 1.5\n  kamnf stability --I1 4 --I3 1 --M1 1 --M3 0.5 --m 1 --l 1 --g 1 --Se 6 --Pe 0.5 --format json\n  kamnf stability --sweep-Pe 0:2.5:26 --plot regions.svg\n  kamnf stability --sweep-Pe 0:2.5:26 --plot regions.png"
 )]
 pub struct Args {
     #[arg(long = "I1", default_value_t = 4.0, allow_hyphen_values = true)]
@@ -40,8 +40,8 @@ pub struct Args {
     /// a sweep over P_e: a:b:n (n points from a to b)
     #[arg(long = "sweep-Pe", allow_hyphen_values = true)]
     pub sweep_pe: Option<String>,
-    /// write an SVG plot of the sweep to FILE
-    #[arg(long)]
+    /// write a plot of the sweep to FILE: SVG or PNG, by its extension (.svg, .png)
+    #[arg(long, value_name = "FILE")]
     pub plot: Option<String>,
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -152,7 +152,7 @@ fn text(c: &Classification, pe: f64, se: f64) -> String {
     o
 }
 
-fn plot(pts: &[(f64, Classification)], v: &Vehicle, se: f64) -> String {
+fn plot(pts: &[(f64, Classification)], v: &Vehicle, se: f64) -> Figure {
     let mut regions = Vec::new();
     for (r, y) in [
         (Region::Em, 0.0),
@@ -167,18 +167,14 @@ fn plot(pts: &[(f64, Classification)], v: &Vehicle, se: f64) -> String {
             .map(|x| (x.0, y))
             .collect();
         if !p.is_empty() {
-            regions.push(Series {
-                label: r.name().into(),
-                points: p,
-                style: Style::Dots,
-            });
+            regions.push(Series::dots(r.name(), p, 1.6));
         }
     }
-    let mut vlines = Vec::new();
+    let mut rules = Vec::new();
     if let Some((c1, c2)) = critical(v, se) {
         for (c, n) in [(c1, "sqrt C1"), (c2, "sqrt C2")] {
             if c >= 0.0 {
-                vlines.push((c.sqrt(), n.to_string()));
+                rules.push(Rule::vertical(c.sqrt(), n));
             }
         }
     }
@@ -189,34 +185,30 @@ fn plot(pts: &[(f64, Classification)], v: &Vehicle, se: f64) -> String {
         .filter(|r| r.1 > r.0);
     let top = Panel {
         title: "region (0 em, 1 gap, 2 unstable)".into(),
-        xlabel: "P_e".into(),
-        ylabel: "region".into(),
+        x: Axis::linear("P_e").range_or_data(xr),
+        y: Axis::linear("region").range(-0.3, 2.3),
         series: regions,
-        xrange: xr,
-        yrange: Some((-0.3, 2.3)),
-        vlines: vlines.clone(),
+        rules: rules.clone(),
+        ..Panel::default()
     };
-    let eig = |f: &dyn Fn(&Classification) -> f64, label: &str| Series {
-        label: label.into(),
-        points: pts.iter().map(|x| (x.0, f(&x.1))).collect(),
-        style: Style::Line,
+    let eig = |f: &dyn Fn(&Classification) -> f64, label: &str| {
+        Series::line(label, pts.iter().map(|x| (x.0, f(&x.1))).collect(), 0.8)
     };
     let bottom = Panel {
         title: "spectrum at q = p = 0, eq. (redevals)".into(),
-        xlabel: "P_e".into(),
-        ylabel: "Re, Im".into(),
+        x: Axis::linear("P_e").range_or_data(xr),
+        y: Axis::linear("Re, Im"),
         series: vec![
             eig(&|c| c.eigenvalues[0].re, "Re lambda+"),
             eig(&|c| c.eigenvalues[0].im, "Im lambda+"),
             eig(&|c| c.eigenvalues[1].im, "Im lambda-"),
         ],
-        xrange: xr,
-        yrange: None,
-        vlines,
+        rules,
+        ..Panel::default()
     };
-    figure(
+    Figure::grid(
         &format!("Stability regions of x_e (Th. th:KirStabCond), S_e = {se}"),
-        &[top, bottom],
+        vec![top, bottom],
         1,
     )
 }
@@ -229,14 +221,17 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     let dets = TwistDeterminants::new()?;
     if let Some(s) = &a.sweep_pe {
         let (lo, hi, n) = parse_sweep(s)?;
+        if let Some(file) = &a.plot {
+            kamnf_plot::Format::of(std::path::Path::new(file))
+                .map_err(|e| format!("--plot {e}"))?;
+        }
         let mut pts = Vec::new();
         for pe in grid(lo, hi, n) {
             let e = Equilibrium::new(v, a.se, pe)?;
             pts.push((pe, classify(&e, Some(&dets))));
         }
         if let Some(file) = &a.plot {
-            std::fs::write(file, plot(&pts, &v, a.se))
-                .map_err(|e| format!("cannot write {file}: {e}"))?;
+            plot(&pts, &v, a.se).save(std::path::Path::new(file))?;
         }
         let cc = critical(&v, a.se);
         let text = match a.format {

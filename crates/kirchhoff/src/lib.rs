@@ -16,8 +16,8 @@
 //! * [`splitting`]: the exact flows of H0..H3 and the second-order composition of
 //!   Section "Splitting method" (sec:splitting);
 //! * [`equilibria`]: Newton's method for the persisting equilibria and their spectrum;
-//! * [`experiments`]: the runs behind Figures numeric-stabustab and numeric-transition;
-//! * [`svg`]: hand-written SVG plots.
+//! * [`experiments`]: the runs behind Figures numeric-stabustab and numeric-transition (drawn
+//!   by `kamnf simulate` with `kamnf-plot`).
 //!
 //! ```
 //! use kamnf_kirchhoff::classify::{region, Region};
@@ -41,6 +41,5 @@ pub mod paper;
 pub mod params;
 pub mod spectrum;
 pub mod splitting;
-pub mod svg;
 
 pub use params::Vehicle;

@@ -1,0 +1,95 @@
+//! kamnf's figures: panels of line and dot series on linear or log10 axes, with titles,
+//! labels, legends and reference lines ([`figure`]), laid out once ([`layout`]) and written
+//! as SVG ([`svg`]) or as PNG by our own rasteriser, bitmap font and encoder ([`raster`],
+//! [`font`], [`png`]), without dependencies. Both outputs are the same bytes on every run.
+//!
+//! ```
+//! use kamnf_plot::{Axis, Figure, Panel, Series};
+//! let p = Panel {
+//!     title: "r(t)".into(),
+//!     x: Axis::linear("t"),
+//!     y: Axis::linear("r").range(0.0, 1.0),
+//!     series: vec![Series::line("k = 1", vec![(0.0, 0.1), (1.0, 0.5), (2.0, 0.3)], 0.8)],
+//!     ..Panel::default()
+//! };
+//! let f = Figure::grid("one panel", vec![p], 1);
+//! assert!(f.svg().starts_with("<svg"));
+//! let png = f.png();
+//! assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+//! ```
+
+pub mod figure;
+pub mod font;
+pub mod layout;
+pub mod png;
+pub mod raster;
+pub mod svg;
+
+pub use figure::{
+    palette, Anchor, Axis, Color, Figure, Key, Legend, Panel, Range, Rect, Rule, RuleAt, Scale,
+    Series, Stroke, Text, Theme, Ticks,
+};
+
+/// PNG pixels per figure unit (the PNG is twice the SVG's nominal size, for legible text).
+pub const PNG_SCALE: u32 = 2;
+
+/// The file formats, chosen by the extension of the file name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    Svg,
+    Png,
+}
+
+impl Format {
+    /// `.svg` or `.png` (any case); anything else is an error naming the file.
+    pub fn of(path: &std::path::Path) -> Result<Format, String> {
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(|e| e.to_ascii_lowercase());
+        match ext.as_deref() {
+            Some("svg") => Ok(Format::Svg),
+            Some("png") => Ok(Format::Png),
+            _ => Err(format!(
+                "{}: unknown plot format (the file name must end in .svg or .png)",
+                path.display()
+            )),
+        }
+    }
+
+    /// The extension, without the dot.
+    pub fn ext(self) -> &'static str {
+        match self {
+            Format::Svg => "svg",
+            Format::Png => "png",
+        }
+    }
+}
+
+/// Writes `f` as `dir/stem.svg` and `dir/stem.png`; the paths written, in that order.
+pub fn save_both(f: &Figure, dir: &std::path::Path, stem: &str) -> Result<Vec<String>, String> {
+    let mut out = Vec::new();
+    for fmt in [Format::Svg, Format::Png] {
+        let p = dir.join(format!("{stem}.{}", fmt.ext()));
+        f.save(&p)?;
+        out.push(p.display().to_string());
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    #[test]
+    fn the_extension_chooses_the_format() {
+        assert_eq!(Format::of(Path::new("a/b.svg")), Ok(Format::Svg));
+        assert_eq!(Format::of(Path::new("b.PNG")), Ok(Format::Png));
+        for bad in ["b.pdf", "b", "svg", "b.svg.gz"] {
+            let e = Format::of(Path::new(bad)).unwrap_err();
+            assert!(e.starts_with(bad) && e.contains(".svg or .png"), "{e}");
+            assert_eq!(e.lines().count(), 1);
+        }
+    }
+}
