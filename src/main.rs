@@ -14,7 +14,7 @@ use std::process::ExitCode;
     name = "kamnf",
     version,
     about = "Exact normal forms, twist determinants and KAM stability certificates",
-    after_help = "Examples:\n  kamnf                      (the report: every step re-derived and checked)\n  kamnf normal-form --order 4\n  kamnf normal-form --at f1=3,f2=1,mu=1/2 --format json\n  kamnf errata"
+    after_help = "Examples:\n  kamnf                      (the report: every step re-derived and checked)\n  kamnf normal-form --order 4\n  kamnf normal-form --at f1=3,f2=1,mu=1/2 --format json\n  kamnf errata\n  kamnf birkhoff --hamiltonian \"(q1^2+p1^2)/2 - 5/3*(q2^2+p2^2)/2 + q1*q2^2\"  (your own Hamiltonian)"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -35,6 +35,8 @@ enum Command {
     Periods(commands::periods::Args),
     /// Stability region of the Kirchhoff vehicle x_e (Th. th:KirStabCond, Th:KAMUWV).
     Stability(commands::stability::Args),
+    /// Birkhoff normal form, twist determinants and stability of your own 2-DOF Hamiltonian.
+    Birkhoff(commands::birkhoff::Args),
     /// The dissipation experiments of Section Numerics (Figs. numeric-stabustab, -transition).
     Simulate(commands::simulate::Args),
 }
@@ -71,6 +73,7 @@ fn main() -> ExitCode {
         Some(Command::Periods(a)) => commands::periods::run(&a),
         Some(Command::Stability(a)) => commands::stability::run(&a),
         Some(Command::Simulate(a)) => commands::simulate::run(&a),
+        Some(Command::Birkhoff(a)) => commands::birkhoff::run(&a),
         Some(Command::Report(a)) => commands::report::run(&a),
         None => commands::report::run(&commands::report::Args::default()),
     };

@@ -56,6 +56,17 @@ fn compile(dir: &Path, name: &str, tex: &str) {
     }
 }
 
+/// Eq. (HamToBeNormaled) at f1 = 3, f2 = 1, mu = 1/2 in (Q1, P1, Q2, P2), typed in as
+/// (q1, p1, q2, p2): a long H with large coefficients for `kamnf birkhoff`.
+fn paper_hamiltonian() -> String {
+    use kamnf_birkhoff::{linear::hamiltonian_qp, user_hamiltonian::qp_vars, Params};
+    let p = Params::at(3.into(), 1.into(), "1/2".parse().unwrap()).unwrap();
+    let h = hamiltonian_qp(&p, 4).unwrap();
+    kamnf_poly::MPoly::from_terms(&qp_vars(), h.terms().map(|(e, c)| (e, c.clone())))
+        .unwrap()
+        .to_cas()
+}
+
 #[test]
 fn every_latex_output_compiles() {
     if !have_pdflatex() {
@@ -88,6 +99,26 @@ fn every_latex_output_compiles() {
         ("errata", kamnf(&["errata", "--format", "latex"])),
         ("periods", kamnf(&["periods", "--format", "latex"])),
         ("report", kamnf(&["report", "--format", "latex"])),
+        (
+            "birkhoff",
+            kamnf(&[
+                "birkhoff",
+                "--hamiltonian",
+                "(q1^2+p1^2)/2 - 3/7*(q2^2+p2^2)/2 + q1*q2^2 + p1^3/3 - 2*q1*p1*q2*p2 + q2^4",
+                "--format",
+                "latex",
+            ]),
+        ),
+        (
+            "birkhoff_paper",
+            kamnf(&[
+                "birkhoff",
+                "--hamiltonian",
+                &paper_hamiltonian(),
+                "--format",
+                "latex",
+            ]),
+        ),
     ];
     for (name, tex) in &docs {
         assert!(

@@ -1,5 +1,6 @@
 //! One module per subcommand.
 
+pub mod birkhoff;
 pub mod errata;
 pub mod normal_form;
 pub mod periods;

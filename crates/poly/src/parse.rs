@@ -23,6 +23,11 @@ pub trait Target: Sized + Clone {
     fn pow(&self, e: u32) -> Self;
 }
 
+/// The deepest nesting of parentheses and unary signs read. The parser is recursive, and
+/// ten thousand levels would overflow the stack (an abort, not an error); a few hundred
+/// already come near it on a 2 MB thread in a debug build.
+pub const MAX_NESTING: usize = 200;
+
 /// Parses `s` in the ring of `ctx` (any element of it: only its ring is used).
 pub fn parse<T: Target>(ctx: &T, s: &str) -> Result<T, Error> {
     let mut p = Parser {
@@ -30,6 +35,7 @@ pub fn parse<T: Target>(ctx: &T, s: &str) -> Result<T, Error> {
         i: 0,
         ctx,
         src: s,
+        depth: 0,
     };
     let v = p.expr()?;
     p.ws();
@@ -49,19 +55,58 @@ pub fn parse_param(space: &Arc<ParamSpace>, s: &str) -> Result<Param, Error> {
     parse(&Param::from_poly(space, MPoly::zero(space.vars())), s)
 }
 
+/// `src` as quoted in an error: whole when short, else the 60 characters around byte `at`
+/// with `...` for what is left out, so that a message stays readable on one line.
+fn excerpt(src: &str, at: usize) -> String {
+    const WIDTH: usize = 60;
+    if src.chars().count() <= 2 * WIDTH {
+        return src.to_string();
+    }
+    let start = at.saturating_sub(WIDTH / 2);
+    let (lo, hi) = (start, (start + WIDTH).min(src.len()));
+    // byte positions on char boundaries
+    let lo = (0..=lo)
+        .rev()
+        .find(|&k| src.is_char_boundary(k))
+        .unwrap_or(0);
+    let hi = (hi..=src.len())
+        .find(|&k| src.is_char_boundary(k))
+        .unwrap_or(src.len());
+    format!(
+        "{}{}{}",
+        if lo > 0 { "..." } else { "" },
+        &src[lo..hi],
+        if hi < src.len() { "..." } else { "" }
+    )
+}
+
 struct Parser<'a, T> {
     s: &'a [u8],
     i: usize,
     ctx: &'a T,
     src: &'a str,
+    /// Levels of parentheses and unary signs open at `i`.
+    depth: usize,
 }
 
 impl<T: Target> Parser<'_, T> {
+    /// Runs `f` one nesting level deeper, refusing to go past [`MAX_NESTING`].
+    fn nested(&mut self, f: impl FnOnce(&mut Self) -> Result<T, Error>) -> Result<T, Error> {
+        if self.depth >= MAX_NESTING {
+            return Err(self.err(&format!(
+                "more than {MAX_NESTING} levels of parentheses and signs"
+            )));
+        }
+        self.depth += 1;
+        let v = f(self);
+        self.depth -= 1;
+        v
+    }
     fn err(&self, what: &str) -> Error {
         Error::Parse(format!(
             "{what} at position {} of '{}'",
             self.i + 1,
-            self.src
+            excerpt(self.src, self.i)
         ))
     }
     fn ws(&mut self) {
@@ -95,12 +140,12 @@ impl<T: Target> Parser<'_, T> {
         match self.peek() {
             Some(b'-') => {
                 self.i += 1;
-                let v = self.unary()?;
+                let v = self.nested(|p| p.unary())?;
                 Ok(self.ctx.number(Rat::zero()).sub(&v))
             }
             Some(b'+') => {
                 self.i += 1;
-                self.unary()
+                self.nested(|p| p.unary())
             }
             _ => self.power(),
         }
@@ -128,7 +173,7 @@ impl<T: Target> Parser<'_, T> {
         match self.peek() {
             Some(b'(') => {
                 self.i += 1;
-                let v = self.expr()?;
+                let v = self.nested(|p| p.expr())?;
                 if self.peek() != Some(b')') {
                     return Err(self.err("expected ')'"));
                 }
@@ -225,6 +270,32 @@ impl Target for Param {
 mod tests {
     use super::*;
     use crate::{Show, Style};
+
+    #[test]
+    fn nesting_is_limited_not_a_stack_overflow() {
+        let v = Vars::new(&["x"]).unwrap();
+        let at = |n: usize| format!("{}x{}", "(".repeat(n), ")".repeat(n));
+        assert!(parse_mpoly(&v, &at(MAX_NESTING)).is_ok());
+        let e = parse_mpoly(&v, &at(MAX_NESTING + 1))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("more than 200 levels"), "{e}");
+        let long = parse_mpoly(&v, &at(100_000)).unwrap_err().to_string();
+        assert!(
+            long.len() < 200 && long.contains("position 202 of '..."),
+            "{long}"
+        );
+        // signs count as levels too; parentheses and signs alternating
+        let signs = format!("{}x", "- ".repeat(MAX_NESTING));
+        assert_eq!(parse_mpoly(&v, &signs).unwrap(), MPoly::var(&v, 0));
+        assert!(parse_mpoly(&v, &format!("-{signs}")).is_err());
+        let mixed = format!(
+            "{}x{}",
+            "-(".repeat(MAX_NESTING / 2),
+            ")".repeat(MAX_NESTING / 2)
+        );
+        assert!(parse_mpoly(&v, &mixed).is_ok());
+    }
 
     #[test]
     fn cas_output_reads_back() {

@@ -1,0 +1,263 @@
+//! Twist determinants of a user's normal form and the stability verdict they give, each
+//! clause naming the theorem it uses.
+//!
+//! **Twist determinants.** With `H2 = omega1 I1 + omega2 I2` (frequencies of either sign, as
+//! [`crate::user_hamiltonian`] reads them), `D_2k = H_2k(I1 = omega2, I2 = -omega1)`: the
+//! value of `H_2k` on the direction `(omega2, -omega1)` of the line `H2 = 0` in the action
+//! plane (Arnold's isoenergetic condition restricted to the energy line `H = 0`). In the
+//! paper's convention `H2 = omega1 w1 - omega2 w2` (omega1, omega2 > 0, so `a1 = omega1`,
+//! `a2 = -omega2` here) the determinant is `D_2k = H_2k(w1 = omega2, w2 = omega1)`; since
+//! `H_2k` is homogeneous of degree k the two differ only by the sign `(-1)^k`:
+//! `H_2k(a2, -a1) = H_2k(-omega2, -omega1) = (-1)^k H_2k(omega2, omega1)`. D4 and D8 agree,
+//! D6 changes sign; whether a determinant vanishes does not depend on the convention.
+//!
+//! **The theorems** (hypotheses as used here):
+//!
+//! - *Dirichlet (Lagrange–Dirichlet).* H is C^2 near an equilibrium at which its Hessian is
+//!   definite. Then the equilibrium is Lyapunov stable, forwards and backwards in time: H is
+//!   conserved and has a strict local minimum (or maximum) there, so its small sub- (super-)
+//!   level sets are invariant neighbourhoods shrinking to the point; the energy is a Lyapunov
+//!   function. Here the Hessian is `diag(a1, a1, a2, a2)`: definite exactly when `omega1`,
+//!   `omega2` have the same sign. No normal form and no KAM argument is needed.
+//! - *Arnold's theorem for two degrees of freedom* (V. I. Arnold, Russian Math. Surveys 18,
+//!   1963), in the form of J. Moser (Lectures on Hamiltonian Systems, Mem. AMS 81, 1968) and
+//!   K. R. Meyer & D. S. Schmidt (J. Differential Equations 62, 1986; also Meyer, Hall &
+//!   Offin, Introduction to Hamiltonian Dynamical Systems and the N-Body Problem). Hypotheses:
+//!   (i) H is real-analytic near an equilibrium of a 2-degree-of-freedom system whose
+//!   linearisation has eigenvalues `+-i omega1, +-i omega2`, `omega1 omega2 != 0`; (ii) for
+//!   some k >= 2 there are real-analytic symplectic coordinates in which
+//!   `H = H2 + H4(I) + ... + H_2k(I) + O(|z|^{2k+1})`, each `H_2j` homogeneous of degree j in
+//!   the actions (the Birkhoff normal form through degree 2k: it exists when there is no
+//!   resonance `k1 omega1 + k2 omega2 = 0` with `0 < |k1| + |k2| <= 2k`, and more generally
+//!   whenever no resonant term occurs, which is what the computation and
+//!   [`crate::lie_certificate`] establish here); (iii) `D_4 = ... = D_{2k-2} = 0` and
+//!   `D_2k != 0` (for k = 2: `D4 != 0`, Arnold's own condition). Conclusion: the equilibrium is
+//!   Lyapunov stable. (By (iii) the frequency ratio varies along the energy levels near 0, so
+//!   KAM tori fill most of each three-dimensional energy surface; being two-dimensional they
+//!   bound invariant regions around 0.) It is used here when `omega1 omega2 < 0`, the case
+//!   that Dirichlet's theorem does not cover.
+//!
+//! If every computed `D_2k` vanishes the verdict is "undecided to order 2N": a higher order
+//! may decide, or the equilibrium may be unstable.
+
+use crate::user_hamiltonian::{Resonance, UserNormalForm};
+use kamnf_poly::{MPoly, Rat, Ring};
+
+/// `D_{index}`, index = 2k.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TwistDeterminant {
+    pub index: u32,
+    pub value: Rat,
+}
+
+/// `D_2k = H_2k(I1 = omega2, I2 = -omega1)` for a part `H_2k` in (I1, I2) of a normal form
+/// with `H2 = omega1 I1 + omega2 I2`.
+pub fn twist_determinant(h2k: &MPoly<Rat>, omega1: &Rat, omega2: &Rat) -> Rat {
+    h2k.eval(&[omega2.clone(), omega1.neg()])
+        .expect("a normal form part in two variables")
+}
+
+/// `D_4, D_6, ..., D_2N` of a normal form through H_2N (none for N = 1).
+pub fn twist_determinants(nf: &UserNormalForm) -> Vec<TwistDeterminant> {
+    (2..=nf.order as usize)
+        .map(|k| TwistDeterminant {
+            index: 2 * k as u32,
+            value: twist_determinant(&nf.h[k], &nf.omega1, &nf.omega2),
+        })
+        .collect()
+}
+
+/// The theorem a verdict uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Theorem {
+    /// Definite quadratic part: the energy is a Lyapunov function.
+    Dirichlet,
+    /// Indefinite, `D4 != 0`.
+    Arnold,
+    /// Indefinite, `D4 = ... = D_{2k-2} = 0`, `D_2k != 0`, k >= 3 (Moser; Meyer & Schmidt).
+    ArnoldMoser,
+}
+
+impl Theorem {
+    pub fn name(self) -> &'static str {
+        match self {
+            Theorem::Dirichlet => "Dirichlet's theorem",
+            Theorem::Arnold => "Arnold's theorem (2 degrees of freedom)",
+            Theorem::ArnoldMoser => {
+                "Arnold's theorem with the first non-vanishing D_2k (Moser; Meyer & Schmidt)"
+            }
+        }
+    }
+    /// The short identifier of the JSON output.
+    pub fn id(self) -> &'static str {
+        match self {
+            Theorem::Dirichlet => "dirichlet",
+            Theorem::Arnold => "arnold",
+            Theorem::ArnoldMoser => "arnold-moser",
+        }
+    }
+}
+
+/// The verdict on the equilibrium 0.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Verdict {
+    /// `true`: Lyapunov stable; `false`: undecided at this order (never "unstable": none of
+    /// these theorems proves instability).
+    pub stable: bool,
+    pub theorem: Option<Theorem>,
+    /// Whether the verdict rests on the normal form, hence on its certificate (Arnold: yes;
+    /// Dirichlet: no).
+    pub uses_normal_form: bool,
+    /// One line: the conclusion, the theorem, and the hypotheses as they hold here.
+    pub statement: String,
+}
+
+/// The verdict for a normal form through H_2N with its determinants (from
+/// [`twist_determinants`]).
+pub fn verdict(nf: &UserNormalForm, dets: &[TwistDeterminant]) -> Verdict {
+    let (o1, o2) = (&nf.omega1, &nf.omega2);
+    if o1.signum() == o2.signum() {
+        let kind = if o1.signum() > 0 {
+            "minimum"
+        } else {
+            "maximum"
+        };
+        return Verdict {
+            stable: true,
+            theorem: Some(Theorem::Dirichlet),
+            uses_normal_form: false,
+            statement: format!(
+                "Lyapunov stable by {}: omega1 = {o1} and omega2 = {o2} have the same sign, so the quadratic part is definite, 0 is a strict local {kind} of H and the energy is a Lyapunov function; no KAM argument is needed (the D_2k are not used)",
+                Theorem::Dirichlet.name()
+            ),
+        };
+    }
+    let Some(first) = dets.iter().position(|d| !d.value.is_zero()) else {
+        let why = if dets.is_empty() {
+            "no twist determinant is computed at order 1 (try --order 2 or more)".to_string()
+        } else {
+            format!(
+                "{} = 0, so neither Arnold's theorem nor its higher-order form applies (a larger --order may decide)",
+                dets.iter()
+                    .map(|d| format!("D{}", d.index))
+                    .collect::<Vec<_>>()
+                    .join(" = ")
+            )
+        };
+        return Verdict {
+            stable: false,
+            theorem: None,
+            uses_normal_form: true,
+            statement: format!(
+                "undecided to order {}: omega1*omega2 < 0 (the quadratic part is indefinite) and {why}",
+                2 * nf.order
+            ),
+        };
+    };
+    let d = &dets[first];
+    let k = d.index / 2;
+    let theorem = if k == 2 {
+        Theorem::Arnold
+    } else {
+        Theorem::ArnoldMoser
+    };
+    let vanishing = if first == 0 {
+        String::new()
+    } else {
+        format!(
+            "{} = 0 and ",
+            dets[..first]
+                .iter()
+                .map(|d| format!("D{}", d.index))
+                .collect::<Vec<_>>()
+                .join(" = ")
+        )
+    };
+    Verdict {
+        stable: true,
+        theorem: Some(theorem),
+        uses_normal_form: true,
+        statement: format!(
+            "Lyapunov stable by {}: omega1*omega2 < 0, the normal form through H{} is a function of I1, I2 ({}), and {vanishing}D{} = {} != 0",
+            theorem.name(),
+            d.index,
+            resonance_clause(&Resonance::lowest(o1, o2), d.index, 2 * nf.order),
+            d.index,
+            d.value
+        ),
+    }
+}
+
+/// Why the normal form through degree `degree` exists: no resonance of that order, or a
+/// resonance whose terms do not occur (through `computed`, the degree actually normalised).
+pub fn resonance_clause(r: &Resonance, degree: u32, computed: u32) -> String {
+    if r.order_at_most(degree) {
+        format!(
+            "the resonance {} has order {} <= {degree}, but no resonant term occurs through degree {computed}",
+            r.relation(),
+            r.order()
+        )
+    } else {
+        format!(
+            "no resonance of order <= {degree}: the lowest is {} of order {}",
+            r.relation(),
+            r.order()
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::user_hamiltonian::action_vars;
+    use kamnf_poly::parse::parse_mpoly;
+
+    fn nf(o1: &str, o2: &str, parts: &[&str]) -> UserNormalForm {
+        let v = action_vars();
+        let mut h = vec![MPoly::zero(&v)];
+        h.extend(parts.iter().map(|p| parse_mpoly(&v, p).unwrap()));
+        UserNormalForm {
+            order: parts.len() as u32,
+            omega1: o1.parse().unwrap(),
+            omega2: o2.parse().unwrap(),
+            h,
+            generators: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn determinant_is_h2k_on_the_energy_line() {
+        let n = nf("2", "-3", &["2*I1 - 3*I2", "I1^2 - I1*I2", "I2^3"]);
+        let d = twist_determinants(&n);
+        // at (I1, I2) = (omega2, -omega1) = (-3, -2): 9 - 6 = 3; (-2)^3 = -8
+        assert_eq!(d[0].value, Rat::from(3));
+        assert_eq!(d[1].value, Rat::from(-8));
+    }
+
+    #[test]
+    fn verdicts_name_their_theorem() {
+        let v = verdict(&nf("1", "2", &["I1 + 2*I2", "0"]), &[]);
+        assert_eq!(v.theorem, Some(Theorem::Dirichlet));
+        assert!(v.stable && !v.uses_normal_form && v.statement.contains("minimum"));
+        let v = verdict(&nf("-1", "-2", &["-I1 - 2*I2"]), &[]);
+        assert!(v.statement.contains("maximum"));
+        let n = nf("1", "-1", &["I1 - I2", "I1*I2 - I1^2", "I1^3"]);
+        let v = verdict(&n, &twist_determinants(&n));
+        assert_eq!(v.theorem, Some(Theorem::ArnoldMoser));
+        assert!(
+            v.statement.contains("D4 = 0 and D6 = -1 != 0"),
+            "{}",
+            v.statement
+        );
+        assert!(v.statement.contains("omega1 + omega2 = 0 has order 2 <= 6"));
+        let n = nf("1", "-2", &["I1 - 2*I2", "I1^2"]);
+        let v = verdict(&n, &twist_determinants(&n));
+        assert_eq!(v.theorem, Some(Theorem::Arnold));
+        assert!(v.statement.ends_with("D4 = 4 != 0"), "{}", v.statement);
+        let n = nf("1", "-2", &["I1 - 2*I2", "(I1 - 2*I2)*I1", "0"]);
+        let v = verdict(&n, &twist_determinants(&n));
+        assert!(!v.stable && v.theorem.is_none());
+        assert!(v.statement.starts_with("undecided to order 6"));
+        assert!(v.statement.contains("D4 = D6 = 0"));
+    }
+}

@@ -1,0 +1,357 @@
+//! `kamnf birkhoff` end to end: a text snapshot, the JSON contract, agreement with
+//! `kamnf normal-form` on the paper's Hamiltonian typed in as a user would, exit codes, and
+//! the one-line errors.
+
+mod common;
+use common::{assert_one_line_error, kamnf};
+use kamnf_birkhoff::linear::hamiltonian_qp;
+use kamnf_birkhoff::user_hamiltonian::qp_vars;
+use kamnf_birkhoff::Params;
+use kamnf_poly::{MPoly, Rat, Ring};
+
+const QUARTIC: &str = "(q1^2+p1^2)/2 - 3/5*(q2^2+p2^2)/2 + q1^4";
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let (code, out, err) = kamnf(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(&out).unwrap()
+}
+
+fn rat(v: &serde_json::Value) -> Rat {
+    v.as_str().unwrap().parse().unwrap()
+}
+
+#[test]
+fn quartic_text_snapshot() {
+    let (code, out, err) = kamnf(&["birkhoff", "--hamiltonian", QUARTIC]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\nH4 = 3/2*I1^2\n"), "{out}");
+    assert!(out.contains("\nD4 = 27/50\n"), "{out}");
+    insta::assert_snapshot!("birkhoff_quartic_text", out);
+}
+
+#[test]
+fn json_has_the_documented_keys() {
+    let v = json(&["birkhoff", "--hamiltonian", QUARTIC, "--format", "json"]);
+    let keys: Vec<&String> = v.as_object().unwrap().keys().collect();
+    assert_eq!(
+        keys,
+        [
+            "hamiltonian",
+            "order",
+            "omega1",
+            "omega2",
+            "convention",
+            "lowest_resonance",
+            "H",
+            "D",
+            "generators",
+            "certificate",
+            "verdict"
+        ]
+    );
+    assert_eq!(v["order"], 4);
+    assert_eq!(
+        (v["omega1"].as_str(), v["omega2"].as_str()),
+        (Some("1"), Some("-3/5"))
+    );
+    assert_eq!(v["lowest_resonance"]["relation"], "3*omega1 + 5*omega2 = 0");
+    assert_eq!(v["lowest_resonance"]["order"], "8");
+    let h: Vec<&String> = v["H"].as_object().unwrap().keys().collect();
+    assert_eq!(h, ["2", "4", "6", "8"]);
+    assert_eq!(v["H"]["4"][0]["coeff"], "3/2");
+    assert_eq!(
+        (v["H"]["4"][0]["I1"].as_u64(), v["H"]["4"][0]["I2"].as_u64()),
+        (Some(2), Some(0))
+    );
+    assert_eq!(v["D"]["4"], "27/50");
+    assert_eq!(v["D"]["6"], "459/500");
+    let g: Vec<&String> = v["generators"].as_object().unwrap().keys().collect();
+    assert_eq!(g, ["3", "4", "5", "6", "7", "8"]);
+    assert_eq!(v["certificate"]["verified"], true);
+    assert_eq!(v["verdict"]["stable"], true);
+    assert_eq!(v["verdict"]["theorem"], "arnold");
+    assert_eq!(v["verdict"]["established"], true);
+    assert!(v["hamiltonian"].as_str().unwrap().contains("q1^4"));
+}
+
+#[test]
+fn output_is_deterministic() {
+    for format in ["text", "json", "latex"] {
+        let args = [
+            "birkhoff",
+            "--hamiltonian",
+            QUARTIC,
+            "--order",
+            "3",
+            "--format",
+            format,
+        ];
+        assert_eq!(kamnf(&args), kamnf(&args), "{format}");
+    }
+}
+
+#[test]
+fn definite_and_undecided_verdicts_exit_0() {
+    let (code, out, _) = kamnf(&[
+        "birkhoff",
+        "--hamiltonian",
+        "(q1^2+p1^2+q2^2+p2^2)/2 + q1^2*q2 - q2^3/3",
+        "--order",
+        "1",
+    ]);
+    assert_eq!(code, 0);
+    let last = out.lines().last().unwrap();
+    assert!(
+        last.starts_with("✓ Lyapunov stable by Dirichlet's theorem"),
+        "{last}"
+    );
+    assert!(last.contains("no KAM argument is needed"));
+    // H = I1 - I2 + (I1 - I2)^2: D4 = 0, undecided, not a failure
+    let h = "(q1^2+p1^2)/2 - (q2^2+p2^2)/2 + ((q1^2+p1^2)/2 - (q2^2+p2^2)/2)^2";
+    let (code, out, _) = kamnf(&["birkhoff", "--hamiltonian", h, "--order", "2"]);
+    assert_eq!(code, 0, "{out}");
+    let last = out.lines().last().unwrap();
+    assert!(last.starts_with("? undecided to order 4"), "{last}");
+    let v = json(&[
+        "birkhoff",
+        "--hamiltonian",
+        h,
+        "--order",
+        "2",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["verdict"]["stable"], false);
+    assert!(v["verdict"]["theorem"].is_null());
+}
+
+#[test]
+fn help_has_examples_and_the_json_keys() {
+    let (code, out, _) = kamnf(&["birkhoff", "--help"]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("Examples:\n  kamnf birkhoff --hamiltonian"),
+        "{out}"
+    );
+    assert!(out.contains("JSON keys"));
+    assert!(out.contains("Exit codes"));
+}
+
+/// Eq. (HamToBeNormaled) at f1 = 3, f2 = 1, mu = 1/2 in the paper's linear normal form
+/// coordinates, printed by the CAS printer with (Q1, P1, Q2, P2) renamed (q1, p1, q2, p2):
+/// the multiplier 4(f1-f2)(f1+f2) = 32 of the symplectic form is ignored, as the paper and
+/// `kamnf normal-form` do, so w_j = I_j and (a1, a2) = (omega1, -omega2) = (96, -32).
+fn paper_expr(order: u32) -> String {
+    let p = Params::at(Rat::from(3), Rat::from(1), "1/2".parse().unwrap()).unwrap();
+    let h = hamiltonian_qp(&p, order).unwrap();
+    MPoly::from_terms(&qp_vars(), h.terms().map(|(e, c)| (e, c.clone())))
+        .unwrap()
+        .to_cas()
+}
+
+#[test]
+fn the_paper_hamiltonian_typed_in_agrees_with_normal_form() {
+    let expr = paper_expr(3);
+    let ours = json(&[
+        "birkhoff",
+        "--hamiltonian",
+        &expr,
+        "--order",
+        "3",
+        "--format",
+        "json",
+    ]);
+    let paper = json(&[
+        "normal-form",
+        "--at",
+        "f1=3,f2=1,mu=1/2",
+        "--order",
+        "3",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(
+        (ours["omega1"].as_str(), ours["omega2"].as_str()),
+        (Some("96"), Some("-32"))
+    );
+    assert_eq!(
+        (paper["omega1"].as_str(), paper["omega2"].as_str()),
+        (Some("96"), Some("32"))
+    );
+    let (o1, o2) = (rat(&paper["omega1"]), rat(&paper["omega2"]));
+    for (k, key) in [(2u32, "4"), (3, "6")] {
+        let a = ours["H"][key].as_array().unwrap();
+        let b = paper["H"][key].as_array().unwrap();
+        assert_eq!(a.len(), b.len(), "H{key}");
+        let mut paper_d = Rat::zero();
+        for (x, y) in a.iter().zip(b) {
+            assert_eq!(
+                (&x["I1"], &x["I2"], &x["coeff"]),
+                (&y["w1"], &y["w2"], &y["coeff"]),
+                "H{key}"
+            );
+            let (i, j) = (
+                y["w1"].as_u64().unwrap() as u32,
+                y["w2"].as_u64().unwrap() as u32,
+            );
+            paper_d = paper_d.add(&rat(&y["coeff"]).mul(&o2.pow(i)).mul(&o1.pow(j)));
+        }
+        // the paper's D_2k = H_2k(omega2, omega1); ours is (-1)^k times it
+        let sign = if k % 2 == 0 {
+            Rat::one()
+        } else {
+            Rat::one().neg()
+        };
+        assert_eq!(rat(&ours["D"][key]), sign.mul(&paper_d), "D{key}");
+        assert!(!paper_d.is_zero());
+    }
+    assert_eq!(ours["verdict"]["theorem"], "arnold");
+}
+
+#[test]
+fn a_resonance_is_refused_with_the_largest_possible_order() {
+    let err = assert_one_line_error(&[
+        "birkhoff",
+        "--hamiltonian",
+        "(q1^2+p1^2+q2^2+p2^2)/2 + q1^2*q2 - q2^3/3",
+    ]);
+    assert_eq!(
+        err.trim_end(),
+        "kamnf: the resonance omega1 - omega2 = 0 (order 2) blocks the normal form: a resonant term, which no Birkhoff transformation removes, appears at degree 4; the largest possible order is --order 1 (through H2)"
+    );
+    let err = assert_one_line_error(&[
+        "birkhoff",
+        "--hamiltonian",
+        "(q1^2+p1^2) + (q2^2+p2^2)/2 + q1*q2^2",
+    ]);
+    assert!(err.contains("omega1 - 2*omega2 = 0 (order 3)"), "{err}");
+    assert!(err.contains("appears at degree 3"), "{err}");
+    let err = assert_one_line_error(&[
+        "birkhoff",
+        "--hamiltonian",
+        "(q1^2+p1^2) - 3/2*(q2^2+p2^2) + q1^3*q2^2",
+        "--order",
+        "3",
+    ]);
+    assert!(err.contains("3*omega1 + 2*omega2 = 0 (order 5)"), "{err}");
+    assert!(err.contains("--order 2 (through H4)"), "{err}");
+}
+
+#[test]
+fn bad_input_is_one_line_and_exit_2() {
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &["birkhoff", "--hamiltonian", "q1^2 +* p1"],
+            "parse error: unexpected character at position 7",
+        ),
+        (
+            &["birkhoff", "--hamiltonian", "(q1^2 + p1^2\n+ q2^2"],
+            "expected ')'",
+        ),
+        (&["birkhoff", "--hamiltonian", ""], "unexpected end"),
+        (
+            &["birkhoff", "--hamiltonian", "q1^2 + p1^2 + x^2"],
+            "unknown variable 'x'",
+        ),
+        (
+            &["birkhoff", "--hamiltonian", "q1^2/(1 + q2)"],
+            "not a polynomial",
+        ),
+        (
+            &["birkhoff", "--hamiltonian", "q1^-2"],
+            "non-negative integer exponent",
+        ),
+        (
+            &["birkhoff", "--hamiltonian", "q1^2/(2 - 2)"],
+            "division by zero",
+        ),
+        (
+            &["birkhoff", "--hamiltonian", "(10^100)^100000 * q1^2"],
+            "exponent too large",
+        ),
+        (
+            &["birkhoff", "--hamiltonian", "(10^1000)^10000 * q1^2"],
+            "more than",
+        ),
+        (
+            &[
+                "birkhoff",
+                "--hamiltonian",
+                "q1^2 + p1^2 + q2^2 + p2^2 + 2*p2",
+            ],
+            "linear part 2*p2: 0 is not an equilibrium",
+        ),
+        (
+            &[
+                "birkhoff",
+                "--hamiltonian",
+                "q1^2 + p1^2 + q2^2 + p2^2 + q1*q2",
+            ],
+            "has the term q1*q2",
+        ),
+        (
+            &["birkhoff", "--hamiltonian", "q1^2 + 2*p1^2 + q2^2 + p2^2"],
+            "different coefficients of q1^2 (1) and p1^2 (2)",
+        ),
+        (
+            &[
+                "birkhoff",
+                "--hamiltonian",
+                "q1^2 + p1^2 - q2^2 - p2^2 + q1*p1",
+            ],
+            "must be a1*(q1^2 + p1^2)/2 + a2*(q2^2 + p2^2)/2",
+        ),
+        (
+            &["birkhoff", "--hamiltonian", "q1^2 + p1^2 + q2^4"],
+            "omega2 = a2 is 0",
+        ),
+        (
+            &["birkhoff", "--hamiltonian", "q1^4 + q2^4"],
+            "omega1 = a1 is 0",
+        ),
+        (
+            &["birkhoff", "--hamiltonian", QUARTIC, "--order", "0"],
+            "--order 0 is out of range",
+        ),
+        (
+            &["birkhoff", "--hamiltonian", QUARTIC, "--order", "9"],
+            "--order 9 is out of range",
+        ),
+        (&["birkhoff", "--hamiltonian", QUARTIC, "--order", "-1"], ""),
+        (
+            &["birkhoff", "--hamiltonian", QUARTIC, "--format", "pdf"],
+            "",
+        ),
+        (&["birkhoff"], "--hamiltonian EXPR is required"),
+    ];
+    for (args, want) in cases {
+        let err = assert_one_line_error(args);
+        assert!(err.contains(want), "{args:?}: {err}");
+    }
+    // the recursive parser is protected from a stack overflow
+    let deep = format!(
+        "{}q1{}^2 + p1^2 + q2^2 + p2^2",
+        "(".repeat(20_000),
+        ")".repeat(20_000)
+    );
+    let err = assert_one_line_error(&["birkhoff", "--hamiltonian", &deep]);
+    assert!(err.contains("more than 200 levels of parentheses"), "{err}");
+    assert!(
+        err.len() < 300,
+        "the message quotes an excerpt, not the input: {err}"
+    );
+}
+
+#[test]
+fn a_leading_minus_is_an_expression_not_an_option() {
+    let (code, out, err) = kamnf(&[
+        "birkhoff",
+        "--hamiltonian",
+        "-(q1^2+p1^2)/2 + (q2^2+p2^2)/2 + q1^4",
+        "--order",
+        "2",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\nomega1 = -1\nomega2 = 1\n"), "{out}");
+}
