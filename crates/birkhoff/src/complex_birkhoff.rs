@@ -70,13 +70,43 @@ pub struct BirkhoffNormalForm<C> {
     pub g: Vec<MPoly<C>>,
 }
 
-/// Normalises `h` (in Q1, P1, Q2, P2) through degree `max_degree`.
+/// Normalises `h` (in Q1, P1, Q2, P2) through degree `max_degree`; a resonant term is an
+/// error naming it (see [`normalize_until_resonance`] for where it stops).
 pub fn normalize<C: ComplexField>(
     h: &MPoly<C>,
     omega1: &C,
     omega2: &C,
     max_degree: u32,
 ) -> Result<BirkhoffNormalForm<C>, Error> {
+    let (nf, blocked) = normalize_until_resonance(h, omega1, omega2, max_degree)?;
+    match blocked {
+        None => Ok(nf),
+        Some(r) => Err(Error::DivisionByZero(format!(
+            "resonant term x1^{} y1^{} x2^{} y2^{} at degree {}",
+            r.exponents[0], r.exponents[1], r.exponents[2], r.exponents[3], r.degree
+        ))),
+    }
+}
+
+/// The first resonant term met: the monomial `x1^a y1^b x2^c y2^d` (not a function of the
+/// actions, yet with divisor `i (omega1 (a-b) - omega2 (c-d)) = 0`) that no Birkhoff
+/// transformation removes, and its degree. The degrees are normalised in increasing order,
+/// so every degree below is in normal form.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ResonantTerm {
+    pub degree: u32,
+    pub exponents: [u32; 4],
+}
+
+/// Like [`normalize`], but a resonant term ends the computation instead of failing it: the
+/// normal form is returned through degree `blocked.degree - 1` (parts above are not normal),
+/// together with the term that blocked it.
+pub fn normalize_until_resonance<C: ComplexField>(
+    h: &MPoly<C>,
+    omega1: &C,
+    omega2: &C,
+    max_degree: u32,
+) -> Result<(BirkhoffNormalForm<C>, Option<ResonantTerm>), Error> {
     let xy = xy_vars();
     let half = C::from_i64(2).inv().expect("2 invertible");
     let mi = C::i().neg().mul(&half);
@@ -107,7 +137,8 @@ pub fn normalize<C: ComplexField>(
         }
     }
     parts[2] = MPoly::from_terms(&xy, quad)?;
-    for d in 3..=n {
+    let mut blocked = None;
+    'degrees: for d in 3..=n {
         let mut g = Vec::new();
         let mut kept = Vec::new();
         let before = parts[d].coeffs().to_vec();
@@ -121,10 +152,11 @@ pub fn normalize<C: ComplexField>(
                 Some(li) => g.push((e, c.mul(&li).neg())),
                 None if e[0] == e[1] && e[2] == e[3] => kept.push((e, c.clone())),
                 None => {
-                    return Err(Error::DivisionByZero(format!(
-                        "resonant term x1^{} y1^{} x2^{} y2^{} at degree {d}",
-                        e[0], e[1], e[2], e[3]
-                    )));
+                    blocked = Some(ResonantTerm {
+                        degree: d as u32,
+                        exponents: [e[0], e[1], e[2], e[3]],
+                    });
+                    break 'degrees;
                 }
             }
         }
@@ -147,7 +179,8 @@ pub fn normalize<C: ComplexField>(
     // x1^a y1^a x2^b y2^b = (2 I1)^a (2 I2)^b
     let wv = Vars::new(&["w1", "w2"]).expect("valid names");
     let mut out = Vec::new();
-    for p in &parts {
+    let done = blocked.as_ref().map_or(n + 1, |r| r.degree as usize);
+    for p in &parts[..done] {
         let mut t = Vec::new();
         for (e, c) in p.terms() {
             if e[0] != e[1] || e[2] != e[3] {
@@ -157,7 +190,8 @@ pub fn normalize<C: ComplexField>(
         }
         out.push(MPoly::from_terms(&wv, t)?);
     }
-    Ok(BirkhoffNormalForm { h: out, g: gens })
+    gens.truncate(done);
+    Ok((BirkhoffNormalForm { h: out, g: gens }, blocked))
 }
 
 /// Exact normal form at a rational point: coefficients real by construction, checked.
@@ -202,4 +236,35 @@ pub fn normalize_f64(
         max_degree,
     )?;
     Ok(nf.h.iter().map(|p| p.map_coeffs(|c| c.re)).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kamnf_poly::parse::parse_mpoly;
+
+    /// omega1 = 2 omega2 with a cubic term Q1 Q2^2 - Q1 P2^2 (the real part of x1 x2^2-type
+    /// terms): resonant at degree 3, so nothing beyond H2 is normal; a non-resonant Hamiltonian
+    /// gives the same as the plain normalisation.
+    #[test]
+    fn a_resonance_stops_the_normalisation_at_its_degree() {
+        let v = Vars::new(&["Q1", "P1", "Q2", "P2"]).unwrap();
+        let g = |s: &str| {
+            parse_mpoly(&v, s)
+                .unwrap()
+                .map_coeffs(|c| Gauss::from_rat(c.clone()))
+        };
+        let r = |s: &str| Gauss::from_rat(s.parse().unwrap());
+        let h = g("(Q1^2+P1^2) - (Q2^2+P2^2)/2 + Q1*Q2^2 - Q1*P2^2");
+        // H2 = 2 I1 - I2: omega1 = 2, omega2 = 1 in the engine's convention
+        let (nf, blocked) = normalize_until_resonance(&h, &r("2"), &r("1"), 6).unwrap();
+        assert_eq!(blocked.as_ref().map(|b| b.degree), Some(3), "{blocked:?}");
+        assert_eq!(nf.h.len(), 3);
+        assert!(normalize(&h, &r("2"), &r("1"), 6).is_err());
+        // non-resonant through degree 6: the same as the plain normalisation
+        let h = g("(Q1^2+P1^2)/2 - 3/10*(Q2^2+P2^2) + Q1*Q2^2 + Q1^4");
+        let (nf, blocked) = normalize_until_resonance(&h, &r("1"), &r("3/5"), 6).unwrap();
+        assert_eq!(blocked, None);
+        assert_eq!(nf.h, normalize(&h, &r("1"), &r("3/5"), 6).unwrap().h);
+    }
 }

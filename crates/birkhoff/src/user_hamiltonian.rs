@@ -30,7 +30,7 @@
 //! # }
 //! ```
 
-use crate::complex_birkhoff::{self, BirkhoffNormalForm};
+use crate::complex_birkhoff;
 use kamnf_poly::parse::{parse, Target};
 use kamnf_poly::{Error, Field, Gauss, Int, MPoly, Rat, Ring, Show, Style, Vars};
 use std::fmt;
@@ -474,18 +474,24 @@ pub struct UserNormalForm {
     pub generators: Vec<MPoly<Gauss>>,
 }
 
-/// The normal form through H_{2N} with [`complex_birkhoff::normalize`] over Q(i).
+/// The normal form through H_{2N} with [`complex_birkhoff::normalize_until_resonance`] over
+/// Q(i).
 ///
 /// The engine's convention is `H2 = omega1 (Q1^2+P1^2)/2 - omega2 (Q2^2+P2^2)/2`, so it is
 /// called with `(a1, -a2)`; its removed monomial `x1^a y1^b x2^c y2^d` then has the divisor
 /// `i (a1 (a-b) + a2 (c-d))`, zero exactly on the resonances `k1 a1 + k2 a2 = 0`.
 pub fn normal_form(h: &UserHamiltonian) -> Result<UserNormalForm, UserError> {
-    let degree = 2 * h.order;
-    let nf = match run_engine(h, degree) {
-        Ok(nf) => nf,
-        Err(e) if is_resonance(&e) => return Err(resonance_error(h, degree)),
-        Err(e) => return Err(UserError::Engine(e.to_string())),
-    };
+    let hg = h.h.map_coeffs(|c| Gauss::from_rat(c.clone()));
+    let (nf, blocked) = complex_birkhoff::normalize_until_resonance(
+        &hg,
+        &Gauss::from_rat(h.omega1.clone()),
+        &Gauss::from_rat(h.omega2.neg()),
+        2 * h.order,
+    )
+    .map_err(|e| UserError::Engine(e.to_string()))?;
+    if let Some(term) = blocked {
+        return Err(resonance_error(h, term.degree));
+    }
     let av = action_vars();
     let mut parts = Vec::new();
     for k in 0..=h.order as usize {
@@ -518,36 +524,10 @@ pub fn normal_form(h: &UserHamiltonian) -> Result<UserNormalForm, UserError> {
     })
 }
 
-fn run_engine(h: &UserHamiltonian, degree: u32) -> Result<BirkhoffNormalForm<Gauss>, Error> {
-    let hg = h.h.map_coeffs(|c| Gauss::from_rat(c.clone()));
-    complex_birkhoff::normalize(
-        &hg,
-        &Gauss::from_rat(h.omega1.clone()),
-        &Gauss::from_rat(h.omega2.neg()),
-        degree,
-    )
-}
-
-/// The engine's refusal of a resonant term (`complex_birkhoff::normalize` reports it as a
-/// division by zero naming the term).
-fn is_resonance(e: &Error) -> bool {
-    matches!(e, Error::DivisionByZero(m) if m.starts_with("resonant term"))
-}
-
-/// Finds the degree of the first resonant term (the computation at degrees <= d does not
-/// depend on the truncation, so success is monotone in d) and builds the error.
+/// The error for a resonant term first met at degree `degree` (every lower degree is in
+/// normal form, so the largest possible order is `(degree - 1) / 2`).
 fn resonance_error(h: &UserHamiltonian, degree: u32) -> UserError {
-    let mut ok = 2;
-    for d in (3..degree).rev() {
-        match run_engine(h, d) {
-            Ok(_) => {
-                ok = d;
-                break;
-            }
-            Err(e) if is_resonance(&e) => continue,
-            Err(e) => return UserError::Engine(e.to_string()),
-        }
-    }
+    let ok = degree - 1;
     let resonance = h.lowest_resonance();
     if !resonance.order_at_most(ok + 1) {
         return UserError::Engine(format!(

@@ -71,6 +71,14 @@ impl Ring for Gauss {
             self.re.mul(&r.im).add(&self.im.mul(&r.re)),
         )
     }
+    /// Four integer products over common denominators ([`crate::mpoly::kernel::mul_gauss`]).
+    fn poly_mul(
+        a: crate::mpoly::TermsRef<'_, Self>,
+        b: crate::mpoly::TermsRef<'_, Self>,
+        layout: &crate::mpoly::Layout,
+    ) -> crate::mpoly::Terms<Self> {
+        crate::mpoly::kernel::mul_gauss(a, b, layout)
+    }
     fn neg(&self) -> Self {
         Gauss::new(self.re.neg(), self.im.neg())
     }

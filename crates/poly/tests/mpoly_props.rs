@@ -1737,6 +1737,26 @@ proptest! {
         check_generic_kernels(&f, &g)?;
     }
 
+    /// The Q(i) kernel (four integer products over common denominators) by itself, dense and
+    /// sparse, including purely real and purely imaginary factors.
+    #[test]
+    fn mul_gauss_matches_naive(
+        (_v, ps) in polys(2, Shape { max_terms: 14, ..DENSE }, gauss_coeff()),
+        (f, g) in sparse2(gauss_coeff()),
+        rot in 0usize..4,
+    ) {
+        let turn = |p: &MPoly<Gauss>| p.map_coeffs(|c| match rot {
+            0 => c.clone(),
+            1 => Gauss::from_rat(c.re.clone()),
+            2 => Gauss::new(Rat::zero(), c.im.clone()),
+            _ => c.mul(&Gauss::i()),
+        });
+        for (a, b) in [(turn(&ps[0]), ps[1].clone()), (turn(&f), g.clone())] {
+            let got = kernel::mul_gauss(a.raw(), b.raw(), a.layout());
+            prop_assert_eq!(flat(a.layout(), got), naive_mul(&a, &b), "mul_gauss");
+        }
+    }
+
     #[test]
     fn eval_is_a_homomorphism_gauss((v, ps, p) in polys_with(2, TINY, gauss_coeff(), gauss_point)) {
         check_eval_hom(&v, &ps[0], &ps[1], &p)?;

@@ -11,6 +11,7 @@
 use super::layout::Layout;
 use super::MPoly;
 use super::{Terms, TermsRef};
+use crate::gauss::Gauss;
 use crate::int::Int;
 use crate::param::Param;
 use crate::rat::Rat;
@@ -381,28 +382,7 @@ fn mul_wide<const L: usize, const A: usize>(
 
 /// Q: clear denominators, multiply over Z, divide once at the end.
 pub fn mul_rat(a: TermsRef<'_, Rat>, b: TermsRef<'_, Rat>, l: &Layout) -> Terms<Rat> {
-    let lcm = |c: &[Rat]| {
-        c.iter().fold(Int::from(1), |acc, x| {
-            if x.is_integer() {
-                acc
-            } else {
-                acc.lcm(&x.denom())
-            }
-        })
-    };
-    let (la, lb) = (lcm(a.1), lcm(b.1));
-    let to_int = |c: &[Rat], d: &Int| -> Vec<Int> {
-        c.iter()
-            .map(|x| {
-                if d.is_one() {
-                    x.numer()
-                } else {
-                    x.numer().mul(&d.div_exact(&x.denom()))
-                }
-            })
-            .collect()
-    };
-    let (ia, ib) = (to_int(a.1, &la), to_int(b.1, &lb));
+    let ((la, ia), (lb, ib)) = (over_common_denominator(a.1), over_common_denominator(b.1));
     let (e, c) = mul_int((a.0, &ia), (b.0, &ib), l);
     let d = la.mul(&lb);
     let coeffs = if d.is_one() {
@@ -413,6 +393,121 @@ pub fn mul_rat(a: TermsRef<'_, Rat>, b: TermsRef<'_, Rat>, l: &Layout) -> Terms<
             .collect()
     };
     (e, coeffs)
+}
+
+/// The common denominator of `c` (the lcm of the non-integer entries' denominators) and the
+/// integer numerators over it.
+fn over_common_denominator(c: &[Rat]) -> (Int, Vec<Int>) {
+    let d = c.iter().fold(Int::from(1), |acc, x| {
+        if x.is_integer() {
+            acc
+        } else {
+            acc.lcm(&x.denom())
+        }
+    });
+    let n = c
+        .iter()
+        .map(|x| {
+            if d.is_one() {
+                x.numer()
+            } else {
+                x.numer().mul(&d.div_exact(&x.denom()))
+            }
+        })
+        .collect();
+    (d, n)
+}
+
+/// Sorted merge of two term lists (descending monomials, as every product returns them),
+/// `a + b` or `a - b`, dropping cancelled terms.
+fn merge_int(a: Terms<Int>, b: Terms<Int>, negate: bool) -> Terms<Int> {
+    let (mut e, mut c) = (Vec::with_capacity(a.0.len() + b.0.len()), Vec::new());
+    let (mut ia, mut ib) = (
+        a.0.into_iter().zip(a.1).peekable(),
+        b.0.into_iter().zip(b.1).peekable(),
+    );
+    let sign = |x: Int| if negate { x.neg() } else { x };
+    loop {
+        let next = match (ia.peek(), ib.peek()) {
+            (None, None) => break,
+            (Some(_), None) => ia.next().expect("peeked"),
+            (None, Some(_)) => ib.next().map(|(m, x)| (m, sign(x))).expect("peeked"),
+            (Some(&(ma, _)), Some(&(mb, _))) if ma > mb => ia.next().expect("peeked"),
+            (Some(&(ma, _)), Some(&(mb, _))) if ma < mb => {
+                ib.next().map(|(m, x)| (m, sign(x))).expect("peeked")
+            }
+            _ => {
+                let ((m, x), (_, y)) = (ia.next().expect("peeked"), ib.next().expect("peeked"));
+                (m, if negate { x.sub(&y) } else { x.add(&y) })
+            }
+        };
+        if !next.1.is_zero() {
+            e.push(next.0);
+            c.push(next.1);
+        }
+    }
+    (e, c)
+}
+
+/// Q(i): with a = (A + iB)/d_a and b = (C + iD)/d_b over common denominators, A..D integer
+/// polynomials, ab = ((AC - BD) + i(AD + BC))/(d_a d_b): four products on the integer
+/// kernel instead of one product of Gaussian rationals (four rational products and their
+/// gcds) per pair of terms.
+pub fn mul_gauss(a: TermsRef<'_, Gauss>, b: TermsRef<'_, Gauss>, l: &Layout) -> Terms<Gauss> {
+    // real and imaginary parts as integer term lists over one denominator each
+    let split = |t: TermsRef<'_, Gauss>| {
+        let parts: Vec<Rat> =
+            t.1.iter()
+                .flat_map(|z| [z.re.clone(), z.im.clone()])
+                .collect();
+        let (d, n) = over_common_denominator(&parts);
+        let (mut re, mut im): (Terms<Int>, Terms<Int>) = Default::default();
+        for (k, &m) in t.0.iter().enumerate() {
+            for (x, part) in [(&n[2 * k], &mut re), (&n[2 * k + 1], &mut im)] {
+                if !x.is_zero() {
+                    part.0.push(m);
+                    part.1.push(x.clone());
+                }
+            }
+        }
+        (d, re, im)
+    };
+    let ((da, ar, ai), (db, br, bi)) = (split(a), split(b));
+    let mul = |x: &Terms<Int>, y: &Terms<Int>| mul_int((&x.0, &x.1), (&y.0, &y.1), l);
+    let re = merge_int(mul(&ar, &br), mul(&ai, &bi), true);
+    let im = merge_int(mul(&ar, &bi), mul(&ai, &br), false);
+    let d = da.mul(&db);
+    let q = |x: Int| Rat::new(x, d.clone()).expect("non-zero denominator");
+    // interleave the real and imaginary term lists into Gaussian coefficients
+    let (mut e, mut c) = (Vec::with_capacity(re.0.len().max(im.0.len())), Vec::new());
+    let (mut ir, mut ii) = (
+        re.0.into_iter().zip(re.1).peekable(),
+        im.0.into_iter().zip(im.1).peekable(),
+    );
+    loop {
+        let (m, z) = match (ir.peek(), ii.peek()) {
+            (None, None) => break,
+            (Some(&(mr, _)), Some(&(mi, _))) if mr == mi => {
+                let ((m, x), (_, y)) = (ir.next().expect("peeked"), ii.next().expect("peeked"));
+                (m, Gauss::new(q(x), q(y)))
+            }
+            (Some(&(mr, _)), Some(&(mi, _))) if mr < mi => {
+                let (m, y) = ii.next().expect("peeked");
+                (m, Gauss::new(Rat::zero(), q(y)))
+            }
+            (Some(_), _) => {
+                let (m, x) = ir.next().expect("peeked");
+                (m, Gauss::new(q(x), Rat::zero()))
+            }
+            (None, Some(_)) => {
+                let (m, y) = ii.next().expect("peeked");
+                (m, Gauss::new(Rat::zero(), q(y)))
+            }
+        };
+        e.push(m);
+        c.push(z);
+    }
+    (e, c)
 }
 
 /// Accumulates sums of products of polynomials over Q without cancelling anything; the zero
