@@ -30,7 +30,7 @@ pub struct Args {
     #[arg(long, value_name = "EXPR", allow_hyphen_values = true)]
     pub hamiltonian: Option<String>,
     /// Normal form through H_{2N}, 1 <= N <= 8. The generic exact engine and the certificate
-    /// take about 0.3 s at N = 4, 1.4 s at N = 5 and 5 s at N = 6 for a dense quartic H.
+    /// take about 0.16 s at N = 4, 0.8 s at N = 5 and 3.5 s at N = 6 for a dense quartic H.
     #[arg(long, value_name = "N", default_value_t = DEFAULT_ORDER)]
     pub order: u32,
     #[arg(long, value_enum, default_value_t = Format::Text)]

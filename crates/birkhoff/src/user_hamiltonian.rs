@@ -40,8 +40,8 @@ use std::sync::Arc;
 /// Hamiltonian resonant at degree 3 or 4 still allows (and all Dirichlet's theorem needs).
 pub const MIN_ORDER: u32 = 1;
 /// The largest order N accepted: the generic complex engine is exact but not fast (with the
-/// certificate, a dense quartic H takes about 0.7 s at N = 4 and 30 s at N = 6, on the
-/// project's machine; eq. (HamToBeNormaled) 0.2 s at N = 8).
+/// certificate, a dense quartic H takes about 0.16 s at N = 4 and 3.5 s at N = 6 on the
+/// project's machine, and the cost grows about fivefold an order).
 pub const MAX_ORDER: u32 = 8;
 /// The default order: H2..H8, as in the paper.
 pub const DEFAULT_ORDER: u32 = 4;

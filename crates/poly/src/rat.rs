@@ -60,6 +60,51 @@ impl Rat {
             _ => Rat::Big(BigRational::new_raw(BigInt::from(n), BigInt::from(d))),
         }
     }
+    /// `n / d` for coprime `n` and `d > 0`, without a gcd.
+    fn from_reduced(n: Int, d: Int) -> Rat {
+        match (&n, &d) {
+            (Int::Small(a), Int::Small(b)) => Rat::Small(*a, *b),
+            _ => Rat::Big(BigRational::new_raw(n.to_big(), d.to_big())),
+        }
+    }
+    /// `a/b + c/d` by Henrici's method: only gcds of denominators and one with their gcd,
+    /// never of the full-size sum against the product of the denominators; each gcd through
+    /// [`Int::gcd`], which takes a big and a machine word by one remainder (the binary gcd
+    /// of big integers would shift the big operand bit by bit, even against 1).
+    fn add_general(&self, rhs: &Rat) -> Rat {
+        let (a, b, c, d) = (self.numer(), self.denom(), rhs.numer(), rhs.denom());
+        if b == d {
+            let t = a.add(&c);
+            let g = t.gcd(&b);
+            return if g.is_one() {
+                Rat::from_reduced(t, b)
+            } else {
+                Rat::from_reduced(t.div_exact(&g), b.div_exact(&g))
+            };
+        }
+        let g = b.gcd(&d);
+        if g.is_one() {
+            return Rat::from_reduced(a.mul(&d).add(&c.mul(&b)), b.mul(&d));
+        }
+        let (bg, dg) = (b.div_exact(&g), d.div_exact(&g));
+        let t = a.mul(&dg).add(&c.mul(&bg));
+        let g2 = t.gcd(&g);
+        if g2.is_one() {
+            Rat::from_reduced(t, bg.mul(&d))
+        } else {
+            Rat::from_reduced(t.div_exact(&g2), bg.mul(&d.div_exact(&g2)))
+        }
+    }
+    /// `(a/b)(c/d)` with the cross gcds `gcd(a, d)`, `gcd(c, b)` (the result is then in
+    /// lowest terms), through [`Int::gcd`].
+    fn mul_general(&self, rhs: &Rat) -> Rat {
+        let (a, b, c, d) = (self.numer(), self.denom(), rhs.numer(), rhs.denom());
+        let (g1, g2) = (a.gcd(&d), c.gcd(&b));
+        let div = |x: Int, g: &Int| if g.is_one() { x } else { x.div_exact(g) };
+        let n = div(a, &g1).mul(&div(c, &g2));
+        let m = div(b, &g2).mul(&div(d, &g1));
+        Rat::from_reduced(n, m)
+    }
     /// Canonical form of an already reduced big rational.
     pub fn from_big(r: BigRational) -> Rat {
         match (r.numer().to_i64(), r.denom().to_i64()) {
@@ -173,8 +218,9 @@ impl Ring for Rat {
             _ if self.is_integer() && rhs.is_integer() => {
                 Rat::from_int(Ring::add(&self.numer(), &rhs.numer()))
             }
-            (Rat::Big(a), Rat::Big(b)) => Rat::from_big(a + b),
-            _ => Rat::from_big(self.to_big() + rhs.to_big()),
+            _ if rhs.is_zero() => self.clone(),
+            _ if self.is_zero() => rhs.clone(),
+            _ => self.add_general(rhs),
         }
     }
     fn sub(&self, rhs: &Self) -> Self {
@@ -200,8 +246,8 @@ impl Ring for Rat {
             _ if self.is_integer() && rhs.is_integer() => {
                 Rat::from_int(Ring::mul(&self.numer(), &rhs.numer()))
             }
-            (Rat::Big(a), Rat::Big(b)) => Rat::from_big(a * b),
-            _ => Rat::from_big(self.to_big() * rhs.to_big()),
+            _ if self.is_zero() || rhs.is_zero() => Rat::zero(),
+            _ => self.mul_general(rhs),
         }
     }
     fn neg(&self) -> Self {
