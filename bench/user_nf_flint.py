@@ -19,14 +19,13 @@ Prints the same check lines as the Rust benchmark and the SymPy peer, then media
 Run: python3 bench/user_nf_flint.py [orders...]   (default: 4 5; python-flint 0.9.0 was used)
 """
 
-import statistics
 import sys
-import time
 
 import flint
 from flint import fmpq
 
 from user_nf_sympy import DENSE, QP as SQP  # the same expression, parsed once by SymPy
+from user_nf_sympy import median_time
 
 XY = flint.fmpq_mpoly_ctx.get(("x1", "y1", "x2", "y2"), "lex")
 XYS = flint.fmpq_mpoly_ctx.get(("x1", "y1", "x2", "y2", "s"), "lex")
@@ -232,15 +231,6 @@ def check_line(nf, order):
     return f"check user H{2 * order}: terms {terms} value {value}"
 
 
-def median_time(f, min_runs=3, min_total=2.0, max_runs=50):
-    samples = []
-    while len(samples) < min_runs or (sum(samples) < min_total and len(samples) < max_runs):
-        t0 = time.perf_counter()
-        f()
-        samples.append(time.perf_counter() - t0)
-    return statistics.median(samples), len(samples)
-
-
 def main():
     orders = [int(a) for a in sys.argv[1:]] or [4, 5]
     print(f"python-flint {flint.__version__}")
@@ -253,9 +243,9 @@ def main():
         print(f"check user H{2 * order}: certificate: {compared} coefficients compared", flush=True)
         cases.append((order, h, a1, a2, nf, gens))
     for order, h, a1, a2, nf, gens in cases:
-        med, runs = median_time(lambda: normal_form(h, a1, a2, order))
+        med, runs = median_time(lambda: normal_form(h, a1, a2, order), max_runs=50)
         print(f"flint user_nf/N{order}: median {med * 1e3:.2f} ms over {runs} runs", flush=True)
-        med, runs = median_time(lambda: certify(h, gens, nf, 2 * order))
+        med, runs = median_time(lambda: certify(h, gens, nf, 2 * order), max_runs=50)
         print(f"flint user_cert/N{order}: median {med * 1e3:.2f} ms over {runs} runs", flush=True)
 
 
