@@ -16,7 +16,7 @@ route of crates/birkhoff/src/reversible.rs for this Hamiltonian):
 The Hamiltonian is built directly in (w1, w2, v4) (kamnf composes the (rho, sigma, tau,
 lambda) form with the invariants first; either is a negligible part of the time).
 
-Polynomials are sympy Poly over QQ (sympy's sparse polynomial arithmetic) in lex order.
+Polynomials are sympy Poly over QQ (SymPy's dense recursive DMP representation) in lex order.
 
 Prints, per order, a check line (number of terms of every H_{2k} in (w1, w2), and the value
 of H_{2N} at w1 = 1, w2 = 2) that the Rust benchmark prints too, then the time.
