@@ -142,6 +142,43 @@ fn single_simulation_runs() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!(v["max_r"].as_f64().unwrap() > 0.04);
     assert!(v["final_delta_h"].as_f64().unwrap() < 0.0);
+    assert_eq!(v["spec"]["Se"], 6.0, "{out}");
+}
+
+/// A single run at a vehicle of the user's: the same parameters as `kamnf stability`, named
+/// in the output, and a different motion than at eq. (numparams).
+#[test]
+fn single_simulation_at_another_vehicle() {
+    let vehicle = [
+        "--I1", "3", "--M1", "2", "--M3", "0.7", "--m", "1.2", "--l", "0.4", "--g", "9.81", "--Se",
+        "4",
+    ];
+    let run = |extra: &[&str]| {
+        let mut args = vec!["simulate", "--Pe", "1.2", "--periods", "50"];
+        args.extend_from_slice(extra);
+        let (code, out, err) = kamnf(&args);
+        assert_eq!(code, 0, "{err}");
+        out
+    };
+    let theirs = run(&vehicle);
+    assert!(
+        theirs.starts_with(
+            "One run at I1 = 3, I3 = 1, M1 = 2, M3 = 0.7, m = 1.2, l = 0.4, g = 9.81, S_e = 4,"
+        ),
+        "{theirs}"
+    );
+    let ours = run(&[]);
+    assert!(ours.starts_with("One run at eq. (numparams),"), "{ours}");
+    let max_r = |s: &str| s.lines().nth(1).unwrap().to_string();
+    assert_ne!(max_r(&theirs), max_r(&ours));
+    let mut json = vehicle.to_vec();
+    json.extend_from_slice(&["--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&run(&json)).unwrap();
+    assert_eq!(v["spec"]["Se"], 4.0);
+    // the figures are the paper's: vehicle parameters there are refused, not ignored
+    one_line_error(&["simulate", "--I1", "3"], "apply to a single run (--Pe)");
+    one_line_error(&["simulate", "--Pe", "1", "--m", "3"], "eq. (param)");
+    one_line_error(&["simulate", "--Pe", "1", "--Se", "nan"], "S_e = NaN");
 }
 
 #[test]

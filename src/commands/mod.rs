@@ -9,3 +9,4 @@ pub mod simulate;
 pub mod stability;
 pub mod style;
 pub mod twist;
+pub mod vehicle;

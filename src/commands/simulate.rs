@@ -2,6 +2,7 @@
 //! Figures numeric-stabustab and numeric-transition at eq. (numparams) — or one run
 //! (crate kamnf-kirchhoff).
 
+use super::vehicle::VehicleArgs;
 use crate::output::{json, Format};
 use crate::Outcome;
 use kamnf_kirchhoff::dissipation::Dissipation;
@@ -56,8 +57,8 @@ impl From<DissipationArg> for Dissipation {
 #[derive(clap::Args, Clone, Debug)]
 #[command(
     after_help = "Without --full the runs are SHORTENED (2% of the paper's lengths, 11 P_e values) so that everything finishes in well under a minute; the output says so.\n\
-With --Pe, one run is made instead of the figures.\n\n\
-Examples:\n  kamnf simulate\n  kamnf simulate --full --figure stabustab --out-dir figs\n  kamnf simulate --Pe 1.5 --eps 0.05 --q1 0.05 --nu1 0.01 --periods 2000"
+With --Pe, one run is made instead of the figures, at eq. (numparams) or at the vehicle given by --I1 .. --Se.\n\n\
+Examples:\n  kamnf simulate\n  kamnf simulate --full --figure stabustab --out-dir figs\n  kamnf simulate --Pe 1.5 --eps 0.05 --q1 0.05 --nu1 0.01 --periods 2000\n  kamnf simulate --Pe 1.2 --I1 3 --M1 2 --M3 0.7 --m 1.2 --l 0.4 --g 9.81 --Se 4 --periods 500"
 )]
 pub struct Args {
     #[arg(long, value_enum, default_value_t = Figure::All)]
@@ -90,6 +91,9 @@ pub struct Args {
     /// single run: vertical momentum P_e
     #[arg(long = "Pe", allow_hyphen_values = true)]
     pub pe: Option<f64>,
+    /// single run: the vehicle (the figures are at eq. (numparams))
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
     /// single run: dissipation eps
     #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
     pub eps: f64,
@@ -312,12 +316,15 @@ fn transition_figure(
     )
 }
 
-fn single(a: &Args, v: &Vehicle) -> Result<Outcome, String> {
+fn single(a: &Args) -> Result<Outcome, String> {
+    let (v, se) = a.vehicle.vehicle()?;
+    let v = &v;
     let pe = a.pe.unwrap_or(0.0);
     if !(a.periods > 0.0 && a.periods.is_finite()) {
         return Err(format!("--periods {} is not positive", a.periods));
     }
     let probe = RunSpec {
+        se,
         pe,
         eps: a.eps,
         q1: a.q1,
@@ -328,7 +335,7 @@ fn single(a: &Args, v: &Vehicle) -> Result<Outcome, String> {
         dissipation: a.dissipation.into(),
     };
     probe.validate()?;
-    let steps = (a.periods * period(v, pe) / a.dt).round().max(1.0);
+    let steps = (a.periods * period(v, se, pe) / a.dt).round().max(1.0);
     if steps > 1e12 {
         return Err(format!("{steps:e} steps is too many"));
     }
@@ -341,9 +348,10 @@ fn single(a: &Args, v: &Vehicle) -> Result<Outcome, String> {
     let text = match a.format {
         Format::Json => json(&r),
         _ => format!(
-            "One run at eq. (numparams), dissipation eq. ({}): P_e = {pe}, eps = {}, q1 = {}, nu^a_1 = {}, dt = {}, {} periods ({} steps)\n\
+            "One run at {}, dissipation eq. ({}): P_e = {pe}, eps = {}, q1 = {}, nu^a_1 = {}, dt = {}, {} periods ({} steps)\n\
              max r = {:.6}{}\nH(end) - H(0) = {:.6e}\nmax |L - L(0)| = {:.3e} (L = q1 p2 - q2 p1; conserved only at nu^a_1 = 0)\n\
              {:.3} s, {:.3e} steps/s\n",
+            a.vehicle.describe(),
             spec.dissipation.name(),
             a.eps,
             a.q1,
@@ -370,14 +378,20 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     if !(a.dt > 0.0 && a.dt.is_finite()) {
         return Err(format!("--dt {} is not a positive time step", a.dt));
     }
+    if a.pe.is_some() {
+        return single(a);
+    }
+    if !a.vehicle.is_numparams() {
+        return Err(
+            "the vehicle parameters (--I1 .. --Se) apply to a single run (--Pe): the figures are at eq. (numparams)"
+                .into(),
+        );
+    }
     let v = Vehicle::numparams();
     let threads = a
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
         .max(1);
-    if a.pe.is_some() {
-        return single(a, &v);
-    }
     let fraction = a
         .fraction
         .unwrap_or(if a.full { 1.0 } else { SHORT_FRACTION });

@@ -1,6 +1,7 @@
 //! `kamnf stability`: classify the relative equilibrium x_e of the Kirchhoff model by Theorem
 //! th:KirStabCond and Theorem Th:KAMUWV (crate kamnf-kirchhoff).
 
+use super::vehicle::VehicleArgs;
 use crate::output::{json, Format};
 use crate::Outcome;
 use kamnf_kirchhoff::classify::{classify, Classification, Region, TwistDeterminants};
@@ -16,24 +17,8 @@ use serde::Serialize;
 Examples:\n  kamnf stability --Pe 1.5\n  kamnf stability --I1 4 --I3 1 --M1 1 --M3 0.5 --m 1 --l 1 --g 1 --Se 6 --Pe 0.5 --format json\n  kamnf stability --sweep-Pe 0:2.5:26 --plot regions.svg\n  kamnf stability --sweep-Pe 0:2.5:26 --plot regions.png"
 )]
 pub struct Args {
-    #[arg(long = "I1", default_value_t = 4.0, allow_hyphen_values = true)]
-    pub i1: f64,
-    #[arg(long = "I3", default_value_t = 1.0, allow_hyphen_values = true)]
-    pub i3: f64,
-    #[arg(long = "M1", default_value_t = 1.0, allow_hyphen_values = true)]
-    pub m1: f64,
-    #[arg(long = "M3", default_value_t = 0.5, allow_hyphen_values = true)]
-    pub m3: f64,
-    #[arg(long = "m", default_value_t = 1.0, allow_hyphen_values = true)]
-    pub m: f64,
-    /// distance of the centre of mass below the centre of buoyancy (l < 0: top heavy)
-    #[arg(long = "l", default_value_t = 1.0, allow_hyphen_values = true)]
-    pub l: f64,
-    #[arg(long = "g", default_value_t = 1.0, allow_hyphen_values = true)]
-    pub g: f64,
-    /// spin momentum S_e
-    #[arg(long = "Se", default_value_t = 6.0, allow_hyphen_values = true)]
-    pub se: f64,
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
     /// vertical momentum P_e (required unless --sweep-Pe)
     #[arg(long = "Pe", allow_hyphen_values = true)]
     pub pe: Option<f64>,
@@ -217,7 +202,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     if a.format == Format::Latex {
         return Err("--format latex is not supported by stability (use text or json)".into());
     }
-    let v = Vehicle::new(a.i1, a.i3, a.m1, a.m3, a.m, a.l, a.g)?;
+    let (v, se) = a.vehicle.vehicle()?;
     let dets = TwistDeterminants::new()?;
     if let Some(s) = &a.sweep_pe {
         let (lo, hi, n) = parse_sweep(s)?;
@@ -227,24 +212,24 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         }
         let mut pts = Vec::new();
         for pe in grid(lo, hi, n) {
-            let e = Equilibrium::new(v, a.se, pe)?;
+            let e = Equilibrium::new(v, se, pe)?;
             pts.push((pe, classify(&e, Some(&dets))));
         }
         if let Some(file) = &a.plot {
-            plot(&pts, &v, a.se).save(std::path::Path::new(file))?;
+            plot(&pts, &v, se).save(std::path::Path::new(file))?;
         }
-        let cc = critical(&v, a.se);
+        let cc = critical(&v, se);
         let text = match a.format {
             Format::Json => json(&Sweep {
                 parameters: &v,
-                se: a.se,
+                se,
                 c1: cc.map(|c| c.0),
                 c2: cc.map(|c| c.1),
                 sweep: pts
                     .iter()
                     .map(|(pe, c)| One {
                         parameters: &v,
-                        se: a.se,
+                        se,
                         pe: *pe,
                         c,
                     })
@@ -253,7 +238,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             _ => {
                 let mut o = format!(
                     "Sweep of P_e over {lo}..{hi} ({n} points), S_e = {}; C1 = {}, C2 = {}\n{:>14}  {:<12} {:>16}  twist\n",
-                    a.se,
+                    se,
                     cc.map_or("none".into(), |c| format!("{:.12}", c.0)),
                     cc.map_or("none".into(), |c| format!("{:.12}", c.1)),
                     "P_e",
@@ -283,16 +268,16 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     }
     let pe =
         a.pe.ok_or("give --Pe (vertical momentum) or --sweep-Pe a:b:n")?;
-    let e = Equilibrium::new(v, a.se, pe)?;
+    let e = Equilibrium::new(v, se, pe)?;
     let c = classify(&e, Some(&dets));
     let text = match a.format {
         Format::Json => json(&One {
             parameters: &v,
-            se: a.se,
+            se,
             pe,
             c: &c,
         }),
-        _ => text(&c, pe, a.se),
+        _ => text(&c, pe, se),
     };
     Ok(Outcome { text, ok: true })
 }

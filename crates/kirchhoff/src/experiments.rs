@@ -37,6 +37,9 @@ pub const PERIODS_TRANSITION: f64 = 1.2e6;
 /// One simulation: x_e at P_e perturbed to q1, nu^a_1 (q2 = p1 = p2 = nu^a_2 = 0).
 #[derive(Clone, Copy, Debug, Serialize)]
 pub struct RunSpec {
+    /// S_e = nu^theta (eq. numparams: [`SE`]).
+    #[serde(rename = "Se")]
+    pub se: f64,
     #[serde(rename = "Pe")]
     pub pe: f64,
     pub eps: f64,
@@ -57,6 +60,7 @@ impl RunSpec {
             return Err(format!("time step {} is not positive", self.dt));
         }
         for (n, v) in [
+            ("S_e", self.se),
             ("P_e", self.pe),
             ("eps", self.eps),
             ("q1", self.q1),
@@ -82,7 +86,7 @@ impl RunSpec {
     }
 
     pub fn model(&self, v: &Vehicle) -> Kirchhoff {
-        Kirchhoff::new(*v, [self.nu1, 0.0, self.pe], SE)
+        Kirchhoff::new(*v, [self.nu1, 0.0, self.pe], self.se)
     }
 }
 
@@ -202,11 +206,11 @@ pub fn run_all(
         .collect()
 }
 
-/// The period 2 pi/omega at P_e (eq. redevals, Section "Stability").
-pub fn period(v: &Vehicle, pe: f64) -> f64 {
+/// The period 2 pi/omega at (S_e, P_e) (eq. redevals, Section "Stability").
+pub fn period(v: &Vehicle, se: f64, pe: f64) -> f64 {
     Equilibrium {
         vehicle: *v,
-        se: SE,
+        se,
         pe,
     }
     .period()
@@ -246,7 +250,9 @@ pub fn stabustab_specs(
         ("gap", 1.5, 0.05, PERIODS_GAP, gap),
         ("em", 0.5, 0.1, PERIODS_EM, em),
     ] {
-        let steps = (fraction * periods * period(v, pe) / dt).round().max(1.0) as u64;
+        let steps = (fraction * periods * period(v, SE, pe) / dt)
+            .round()
+            .max(1.0) as u64;
         for (k, label) in ks {
             out.push((
                 Labelled {
@@ -255,6 +261,7 @@ pub fn stabustab_specs(
                     label,
                 },
                 RunSpec {
+                    se: SE,
                     pe,
                     eps,
                     q1: 0.05 / k,
@@ -286,8 +293,9 @@ pub fn transition_specs(v: &Vehicle, pes: &[f64], fraction: f64) -> Vec<RunSpec>
     let mut out = Vec::new();
     for eps in [0.0, 0.05] {
         for &pe in pes {
-            let dt = period(v, pe) / TRANSITION_STEPS_PER_PERIOD;
+            let dt = period(v, SE, pe) / TRANSITION_STEPS_PER_PERIOD;
             out.push(RunSpec {
+                se: SE,
                 pe,
                 eps,
                 q1: TRANSITION_Q1,
@@ -583,6 +591,7 @@ mod tests {
     #[test]
     fn bad_runs_are_rejected() {
         let good = RunSpec {
+            se: SE,
             pe: 1.5,
             eps: 0.05,
             q1: 0.05,
@@ -596,6 +605,12 @@ mod tests {
         assert!(RunSpec { dt: 0.0, ..good }.validate().is_err());
         assert!(RunSpec { dt: -1.0, ..good }.validate().is_err());
         assert!(RunSpec { q1: 1.0, ..good }.validate().is_err());
+        assert!(RunSpec {
+            se: f64::NAN,
+            ..good
+        }
+        .validate()
+        .is_err());
         let c = AtomicU64::new(0);
         let r = run(&Vehicle::numparams(), &good, &c).unwrap();
         assert_eq!(r.steps_done, 10);

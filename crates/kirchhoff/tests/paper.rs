@@ -4,7 +4,7 @@ use kamnf_kirchhoff::classify::{classify, region, Region, TwistDeterminants};
 use kamnf_kirchhoff::dissipation::Dissipation;
 use kamnf_kirchhoff::experiments::{
     grid, period, run, spectrum_statements, spectrum_sweep, spectrum_sweep_with, stabustab_specs,
-    stabustab_statements, RunSpec, Verdict, PERIODS_GAP, SPECTRUM_NU1, STABUSTAB_DT,
+    stabustab_statements, RunSpec, Verdict, PERIODS_GAP, SE, SPECTRUM_NU1, STABUSTAB_DT,
 };
 use kamnf_kirchhoff::spectrum::Equilibrium;
 use kamnf_kirchhoff::Vehicle;
@@ -217,6 +217,6 @@ fn dvf2_gap_run_reaches_half_at_a_time_proportional_to_one_over_eps() {
     assert!((a / 2.725e5 - 1.0).abs() < 0.005, "{a}");
     assert!((a / b - 1.0).abs() < 0.005, "{a} {b}");
     // at eps = .05 that is 5.1 times the paper's run length
-    let paper = PERIODS_GAP * period(&v, 1.5);
+    let paper = PERIODS_GAP * period(&v, SE, 1.5);
     assert!(a / 0.05 > 5.0 * paper, "{} vs {paper}", a / 0.05);
 }
