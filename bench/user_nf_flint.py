@@ -25,7 +25,7 @@ import flint
 from flint import fmpq
 
 from user_nf_sympy import DENSE, QP as SQP  # the same expression, parsed once by SymPy
-from user_nf_sympy import median_time
+from user_nf_sympy import bench_main
 
 XY = flint.fmpq_mpoly_ctx.get(("x1", "y1", "x2", "y2"), "lex")
 XYS = flint.fmpq_mpoly_ctx.get(("x1", "y1", "x2", "y2", "s"), "lex")
@@ -232,21 +232,15 @@ def check_line(nf, order):
 
 
 def main():
-    orders = [int(a) for a in sys.argv[1:]] or [4, 5]
-    print(f"python-flint {flint.__version__}")
-    cases = []
-    for order in orders:
-        h, a1, a2 = parse(DENSE, order)
-        nf, gens = normal_form(h, a1, a2, order)
-        compared = certify(h, gens, nf, 2 * order)
-        print(check_line(nf, order), flush=True)
-        print(f"check user H{2 * order}: certificate: {compared} coefficients compared", flush=True)
-        cases.append((order, h, a1, a2, nf, gens))
-    for order, h, a1, a2, nf, gens in cases:
-        med, runs = median_time(lambda: normal_form(h, a1, a2, order), max_runs=50)
-        print(f"flint user_nf/N{order}: median {med * 1e3:.2f} ms over {runs} runs", flush=True)
-        med, runs = median_time(lambda: certify(h, gens, nf, 2 * order), max_runs=50)
-        print(f"flint user_cert/N{order}: median {med * 1e3:.2f} ms over {runs} runs", flush=True)
+    bench_main(
+        "flint",
+        f"python-flint {flint.__version__}",
+        parse,
+        normal_form,
+        certify,
+        check_line,
+        max_runs=50,
+    )
 
 
 if __name__ == "__main__":

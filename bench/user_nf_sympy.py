@@ -246,9 +246,10 @@ def median_time(f, min_runs=3, min_total=2.0, max_runs=20):
     return statistics.median(samples), len(samples)
 
 
-def main():
+def bench_main(label, version, parse, normal_form, certify, check_line, max_runs=20):
+    """The peers' common driver: check lines for every order first, then the timings."""
     orders = [int(a) for a in sys.argv[1:]] or [4, 5]
-    print(f"sympy {sympy.__version__} (ground types {GROUND_TYPES})")
+    print(version)
     cases = []
     for order in orders:
         h, a1, a2 = parse(DENSE, order)
@@ -258,10 +259,21 @@ def main():
         print(f"check user H{2 * order}: certificate: {compared} coefficients compared", flush=True)
         cases.append((order, h, a1, a2, nf, gens))
     for order, h, a1, a2, nf, gens in cases:
-        med, runs = median_time(lambda: normal_form(h, a1, a2, order))
-        print(f"sympy user_nf/N{order}: median {med * 1e3:.1f} ms over {runs} runs", flush=True)
-        med, runs = median_time(lambda: certify(h, gens, nf, 2 * order))
-        print(f"sympy user_cert/N{order}: median {med * 1e3:.1f} ms over {runs} runs", flush=True)
+        med, runs = median_time(lambda: normal_form(h, a1, a2, order), max_runs=max_runs)
+        print(f"{label} user_nf/N{order}: median {med * 1e3:.2f} ms over {runs} runs", flush=True)
+        med, runs = median_time(lambda: certify(h, gens, nf, 2 * order), max_runs=max_runs)
+        print(f"{label} user_cert/N{order}: median {med * 1e3:.2f} ms over {runs} runs", flush=True)
+
+
+def main():
+    bench_main(
+        "sympy",
+        f"sympy {sympy.__version__} (ground types {GROUND_TYPES})",
+        parse,
+        normal_form,
+        certify,
+        check_line,
+    )
 
 
 if __name__ == "__main__":
