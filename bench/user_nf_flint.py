@@ -19,7 +19,6 @@ Prints the same check lines as the Rust benchmark and the SymPy peer, then media
 Run: python3 bench/user_nf_flint.py [orders...]   (default: 4 5; python-flint 0.9.0 was used)
 """
 
-import sys
 
 import flint
 from flint import fmpq
