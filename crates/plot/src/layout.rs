@@ -193,7 +193,7 @@ fn label(x: f64, y: f64, size: f64, anchor: Anchor, color: Color, text: &str) ->
 
 /// The width of a text, estimated by the bitmap font (about that of a sans-serif, and
 /// exactly the PNG's at sizes 10 and 20).
-fn text_width(s: &str, size: f64) -> f64 {
+pub(crate) fn text_width(s: &str, size: f64) -> f64 {
     crate::font::width(&crate::font::ascii(s)) as f64 * size / 10.0
 }
 

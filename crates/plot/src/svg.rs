@@ -42,6 +42,17 @@ fn stroke_attrs(s: &Stroke) -> String {
     a
 }
 
+/// The room a horizontal label has on a page of width `w` (4 units from each edge), if its
+/// estimated width needs more.
+fn overflow(l: &crate::layout::Label, w: f64) -> Option<f64> {
+    let room = match l.anchor {
+        Anchor::Start => w - l.x - 4.0,
+        Anchor::Middle => 2.0 * l.x.min(w - l.x) - 8.0,
+        Anchor::End => l.x - 4.0,
+    };
+    (crate::layout::text_width(&l.text, l.size) > room && room > 0.0).then_some(room)
+}
+
 /// The document.
 pub fn write(s: &Scene) -> String {
     let (w, h) = (n(s.width), n(s.height));
@@ -99,7 +110,18 @@ pub fn write(s: &Scene) -> String {
                 fill.css()
             ),
             Item::Text(l) => {
-                let mut a = format!(r#"x="{}" y="{}" font-size="{}""#, n(l.x), n(l.y), n(l.size));
+                let room = if l.vertical {
+                    None
+                } else {
+                    overflow(l, s.width)
+                };
+                // too long for the page (the raster writer draws it smaller): a smaller size,
+                // with a margin for fonts wider than the estimate, and the length itself for
+                // the renderers that honour textLength
+                let size = room.map_or(l.size, |r| {
+                    l.size * 0.9 * r / crate::layout::text_width(&l.text, l.size)
+                });
+                let mut a = format!(r#"x="{}" y="{}" font-size="{}""#, n(l.x), n(l.y), n(size));
                 match l.anchor {
                     Anchor::Start => {}
                     Anchor::Middle => a.push_str(r#" text-anchor="middle""#),
@@ -110,6 +132,12 @@ pub fn write(s: &Scene) -> String {
                 }
                 if l.vertical {
                     let _ = write!(a, r#" transform="rotate(-90 {} {})""#, n(l.x), n(l.y));
+                } else if let Some(room) = room {
+                    let _ = write!(
+                        a,
+                        r#" textLength="{}" lengthAdjust="spacingAndGlyphs""#,
+                        n(room)
+                    );
                 }
                 writeln!(out, "<text {a}>{}</text>", esc(&l.text))
             }

@@ -89,3 +89,30 @@ fn the_inside_legend_avoids_the_data() {
         "{s}"
     );
 }
+
+/// A title too long for the page is squeezed into it (as the PNG draws it smaller); a short
+/// one is left alone.
+#[test]
+fn text_that_would_leave_the_page_is_squeezed_in() {
+    let long = "x".repeat(400);
+    let s = Figure::grid(&long, vec![panel(), panel()], 2).svg();
+    let line = s.lines().find(|l| l.contains(&long)).expect("the title");
+    let room: f64 = line
+        .split("textLength=\"")
+        .nth(1)
+        .and_then(|r| r.split('"').next())
+        .expect("textLength on the long title")
+        .parse()
+        .unwrap();
+    assert!(room > 800.0 && room <= 920.0 - 8.0, "{line}");
+    let size: f64 = line
+        .split("font-size=\"")
+        .nth(1)
+        .and_then(|r| r.split('"').next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(size < 14.0, "drawn smaller too: {line}");
+    let short = Figure::grid("test", vec![panel(), panel()], 2).svg();
+    assert!(!short.contains("textLength"), "{short}");
+}
