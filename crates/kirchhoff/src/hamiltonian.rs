@@ -40,20 +40,29 @@ impl Kirchhoff {
         (T::cst(1.0) - q1 * q1 - q2 * q2).sqrt()
     }
 
+    /// The shifted momenta (p~1, p~2) of eq. (shift).
+    pub fn shifted_momenta<T: Real>(&self, x: [T; 4]) -> (T, T) {
+        let v = &self.vehicle;
+        let [q1, q2, p1, p2] = x;
+        let c = |a: f64| T::cst(a);
+        let f = c(1.0) / (c(1.0) + Self::gamma3(q1, q2));
+        let (nt, k) = (c(self.nu_theta), v.m * v.l / v.m1);
+        (
+            p2 - f * q1 * nt - c(k * self.nu[1]),
+            -p1 - f * q2 * nt + c(k * self.nu[0]),
+        )
+    }
+
     /// eq. (HamRed), term by term as printed (the constant -I1 F_p/M1 part of the coefficient
     /// of (nu . Gamma^-)^2 written as I1/(I1 M1 - m^2 l^2)).
     pub fn hamiltonian<T: Real>(&self, x: [T; 4]) -> T {
         let v = &self.vehicle;
-        let [q1, q2, p1, p2] = x;
+        let [q1, q2, _, _] = x;
         let c = |a: f64| T::cst(a);
         let g3 = Self::gamma3(q1, q2);
-        let f = c(1.0) / (c(1.0) + g3);
         let ml = v.m * v.l;
         let (n1, n2, n3) = (c(self.nu[0]), c(self.nu[1]), c(self.nu[2]));
-        let nt = c(self.nu_theta);
-        // eq. (shift)
-        let pt1 = p2 - f * q1 * nt - c(ml / v.m1) * n2;
-        let pt2 = -p1 - f * q2 * nt + c(ml / v.m1) * n1;
+        let (pt1, pt2) = self.shifted_momenta(x);
         let ng = n1 * q1 + n2 * q2 - n3 * g3;
         let cross = q2 * pt1 - q1 * pt2;
         c(v.m1 / (2.0 * v.det())) * (pt1 * pt1 + pt2 * pt2 - cross * cross)

@@ -37,14 +37,10 @@ pub fn gamma_minus_residuals() -> Residuals {
     let m = Kirchhoff::new(Vehicle::numparams(), NU, 6.0);
     let v = m.vehicle;
     let b = body::chart(&m, POINT);
-    let [q1, q2, p1, p2] = POINT;
+    let [q1, q2, _, _] = POINT;
     let [n1, n2, n3] = NU;
     let g3 = Kirchhoff::gamma3(q1, q2);
-    let f = 1.0 / (1.0 + g3);
-    let ml = v.m * v.l;
-    // eq. (shift)
-    let pt1 = p2 - f * q1 * m.nu_theta - ml / v.m1 * n2;
-    let pt2 = -p1 - f * q2 * m.nu_theta + ml / v.m1 * n1;
+    let (pt1, pt2) = m.shifted_momenta(POINT);
     let (with_gamma, with_minus) = (n1 * q1 + n2 * q2 + n3 * g3, n1 * q1 + n2 * q2 - n3 * g3);
     let cross = b.pi[0] * b.p[1] - b.pi[1] * b.p[0];
     let rhs = |ng: f64| (q1 * pt2 - q2 * pt1) * ng + n2 * pt1 - n1 * pt2;

@@ -58,13 +58,11 @@ fn the_proofs_nu_dot_gamma_is_not_the_reduced_hamiltonian() {
     for m in models().into_iter().filter(|m| m.nu[2] != 0.0) {
         let v = m.vehicle;
         let variant = |x: State| {
-            let [q1, q2, p1, p2] = x;
+            let [q1, q2, _, _] = x;
             let g3 = Kirchhoff::gamma3(q1, q2);
-            let f = 1.0 / (1.0 + g3);
             let [n1, n2, n3] = m.nu;
             let ml = v.m * v.l;
-            let pt1 = p2 - f * q1 * m.nu_theta - ml / v.m1 * n2;
-            let pt2 = -p1 - f * q2 * m.nu_theta + ml / v.m1 * n1;
+            let (pt1, pt2) = m.shifted_momenta(x);
             let (minus, plus) = (n1 * q1 + n2 * q2 - n3 * g3, n1 * q1 + n2 * q2 + n3 * g3);
             let coef = 0.5 * (1.0 / v.m3 - v.i1 / v.det());
             m.hamiltonian(x)
@@ -81,13 +79,10 @@ fn the_proofs_nu_dot_gamma_is_not_the_reduced_hamiltonian() {
 #[test]
 fn chart_is_eq_pip() {
     for m in models() {
-        let v = m.vehicle;
         for x in POINTS {
-            let [q1, q2, p1, p2] = x;
+            let [q1, q2, _, _] = x;
             let f = 1.0 / (1.0 + Kirchhoff::gamma3(q1, q2));
-            let ml = v.m * v.l;
-            let pt1 = p2 - f * q1 * m.nu_theta - ml / v.m1 * m.nu[1];
-            let pt2 = -p1 - f * q2 * m.nu_theta + ml / v.m1 * m.nu[0];
+            let (pt1, pt2) = m.shifted_momenta(x);
             let pi1 = (1.0 - f * q2 * q2) * pt1 + f * q1 * q2 * pt2;
             let pi2 = f * q1 * q2 * pt1 + (1.0 - f * q1 * q1) * pt2;
             let b = body::chart(&m, x);
