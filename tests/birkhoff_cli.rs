@@ -65,7 +65,7 @@ fn json_has_the_documented_keys() {
         (Some(2), Some(0))
     );
     assert_eq!(v["D"]["4"], "27/50");
-    assert_eq!(v["D"]["6"], "459/500");
+    assert_eq!(v["D"]["6"], "-459/500");
     let g: Vec<&String> = v["generators"].as_object().unwrap().keys().collect();
     assert_eq!(g, ["3", "4", "5", "6", "7", "8"]);
     assert_eq!(v["certificate"]["verified"], true);
@@ -180,7 +180,7 @@ fn the_paper_hamiltonian_typed_in_agrees_with_normal_form() {
         (Some("96"), Some("32"))
     );
     let (o1, o2) = (rat(&paper["omega1"]), rat(&paper["omega2"]));
-    for (k, key) in [(2u32, "4"), (3, "6")] {
+    for key in ["4", "6"] {
         let a = ours["H"][key].as_array().unwrap();
         let b = paper["H"][key].as_array().unwrap();
         assert_eq!(a.len(), b.len(), "H{key}");
@@ -197,13 +197,8 @@ fn the_paper_hamiltonian_typed_in_agrees_with_normal_form() {
             );
             paper_d = paper_d.add(&rat(&y["coeff"]).mul(&o2.pow(i)).mul(&o1.pow(j)));
         }
-        // the paper's D_2k = H_2k(omega2, omega1); ours is (-1)^k times it
-        let sign = if k % 2 == 0 {
-            Rat::one()
-        } else {
-            Rat::one().neg()
-        };
-        assert_eq!(rat(&ours["D"][key]), sign.mul(&paper_d), "D{key}");
+        // one convention: the paper's D_2k = H_2k(omega2, omega1)
+        assert_eq!(rat(&ours["D"][key]), paper_d, "D{key}");
         assert!(!paper_d.is_zero());
     }
     assert_eq!(ours["verdict"]["theorem"], "arnold");

@@ -5,12 +5,14 @@
 
 use crate::output::{json, latex_document, tex_breakable, Format};
 use crate::Outcome;
-use kamnf_birkhoff::arnold::{twist_determinants, verdict, TwistDeterminant, Verdict};
 use kamnf_birkhoff::lie_certificate::{certify, Certificate, Rejection};
 use kamnf_birkhoff::user_hamiltonian::{
-    normal_form, Resonance, UserError, UserHamiltonian, UserNormalForm, DEFAULT_ORDER,
+    normal_form, Resonance, UserError, UserHamiltonian, DEFAULT_ORDER,
 };
+use kamnf_birkhoff::NormalForm;
 use kamnf_poly::{MPoly, Rat, Show, Style};
+use kamnf_twist::determinants::{determinants, Determinant};
+use kamnf_twist::verdict::{verdict, Verdict};
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 
@@ -18,8 +20,8 @@ use serde::Serialize;
 pub const CONVENTION: &str =
     "Canonical pairs (q1,p1), (q2,p2) (dq_j/dt = dH/dp_j, dp_j/dt = -dH/dq_j); \
 actions I_j = (q_j^2+p_j^2)/2; H2 = omega1*I1 + omega2*I2 (omega_j of either sign); \
-twist determinants D_2k = H_2k(I1 = omega2, I2 = -omega1), which is (-1)^k times the paper's \
-H_2k(omega2, omega1) for H2 = omega1*w1 - omega2*w2; terms of H above degree 2N do not enter.";
+twist determinants D_2k = H_2k(I1 = -omega2, I2 = omega1), the paper's H_2k(omega2, omega1) \
+for H2 = omega1*w1 - omega2*w2; terms of H above degree 2N do not enter.";
 
 #[derive(clap::Args, Clone, Debug)]
 #[command(after_help = HELP)]
@@ -70,8 +72,8 @@ the certificate fails.";
 /// Everything one run computes.
 struct Run {
     h: UserHamiltonian,
-    nf: UserNormalForm,
-    dets: Vec<TwistDeterminant>,
+    nf: NormalForm<Rat>,
+    dets: Vec<Determinant<Rat>>,
     certificate: Result<Certificate, Rejection>,
     verdict: Verdict,
 }
@@ -139,8 +141,8 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             })
         }
     };
-    let dets = twist_determinants(&nf);
-    let certificate = certify(&h.h, &nf.generators, &nf.h, 2 * nf.order);
+    let dets = determinants(&nf).map_err(|e| e.to_string())?;
+    let certificate = certify(&h.h, nf.complex_generators(), &nf.h, 2 * nf.order);
     let verdict = verdict(&nf, &dets);
     let r = Run {
         h,
@@ -169,11 +171,7 @@ fn error(e: &UserError) -> String {
 }
 
 fn resonance_line(r: &Run) -> String {
-    kamnf_birkhoff::arnold::resonance_clause(
-        &r.h.lowest_resonance(),
-        2 * r.nf.order,
-        2 * r.nf.order,
-    )
+    kamnf_twist::verdict::resonance_clause(&r.h.lowest_resonance(), 2 * r.nf.order, 2 * r.nf.order)
 }
 
 fn text(r: &Run) -> String {
@@ -186,8 +184,8 @@ fn text(r: &Run) -> String {
     out.push_str(&format!("Convention: {CONVENTION}\n"));
     out.push_str(&format!(
         "omega1 = {}\nomega2 = {}\nresonances: {}\n",
-        r.nf.omega1,
-        r.nf.omega2,
+        r.nf.omega[0],
+        r.nf.omega[1],
         resonance_line(r)
     ));
     for k in 1..=n as usize {
@@ -198,7 +196,7 @@ fn text(r: &Run) -> String {
         ));
     }
     for d in &r.dets {
-        out.push_str(&format!("D{} = {}\n", d.index, d.value));
+        out.push_str(&format!("D{} = {}\n", d.index, d.d));
     }
     out.push('\n');
     out.push_str(&format!(
@@ -313,7 +311,7 @@ fn json_value(r: &Run) -> serde_json::Value {
     let d = r
         .dets
         .iter()
-        .map(|d| (d.index.to_string(), d.value.to_string().into()))
+        .map(|d| (d.index.to_string(), d.d.to_string().into()))
         .collect();
     let generators = match &r.certificate {
         Ok(c) => c
@@ -328,8 +326,8 @@ fn json_value(r: &Run) -> serde_json::Value {
     let j = Json {
         hamiltonian: r.h.h.to_cas(),
         order: r.nf.order,
-        omega1: r.nf.omega1.to_string(),
-        omega2: r.nf.omega2.to_string(),
+        omega1: r.nf.omega[0].to_string(),
+        omega2: r.nf.omega[1].to_string(),
         convention: CONVENTION,
         lowest_resonance: (&r.h.lowest_resonance()).into(),
         h: HMap(&r.nf.h),
@@ -418,8 +416,8 @@ fn latex_body(r: &Run) -> String {
     b.push_str(&format!(
         "\\noindent {}\n\n\\noindent $\\omega_1 = {}$, $\\omega_2 = {}$; resonances: {}.\n",
         tex_breakable(CONVENTION),
-        rat(&r.nf.omega1),
-        rat(&r.nf.omega2),
+        rat(&r.nf.omega[0]),
+        rat(&r.nf.omega[1]),
         tex_breakable(&resonance_line(r))
     ));
     for k in 1..=n as usize {
@@ -430,7 +428,7 @@ fn latex_body(r: &Run) -> String {
         let rows: Vec<String> = r
             .dets
             .iter()
-            .map(|d| format!("D_{{{}}} &= {}", d.index, rat(&d.value)))
+            .map(|d| format!("D_{{{}}} &= {}", d.index, rat(&d.d)))
             .collect();
         b.push_str(&rows.join("\\\\\n"));
         b.push_str("\n\\end{align*}\n");

@@ -4,7 +4,8 @@ use super::style::{collected, common_factor};
 use crate::output::{json, latex_document, Format};
 use crate::Outcome;
 use kamnf_birkhoff::consolidate::symbolic_fast;
-use kamnf_birkhoff::normal_form::{normal_form, NormalForm, CONVENTION, MAX_ORDER};
+use kamnf_birkhoff::invariant_route::route::{normal_form, paper_omegas, CONVENTION, MAX_ORDER};
+use kamnf_birkhoff::NormalForm;
 use kamnf_birkhoff::Params;
 use kamnf_poly::mpoly::latex_name;
 use kamnf_poly::{MPoly, Param, Rat, Ring, Show, Style};
@@ -120,7 +121,7 @@ fn with_generators<S: Show + Ring>(
     at: Option<&Params<Rat>>,
     format: Format,
 ) -> String {
-    let gens = nf.generators.iter().enumerate().skip(2);
+    let gens = nf.invariant_generators().iter().enumerate().skip(2);
     match format {
         Format::Json => {
             let mut v = json_value(nf, at);
@@ -198,8 +199,8 @@ pub fn json_value<S: Show + Ring>(
             f2: p.f2.to_string(),
             mu: p.mu.to_string(),
         }),
-        omega1: nf.omega1.show(Style::Cas),
-        omega2: nf.omega2.show(Style::Cas),
+        omega1: paper_omegas(nf).0.show(Style::Cas),
+        omega2: paper_omegas(nf).1.show(Style::Cas),
         convention: CONVENTION,
         h: HMap(nf),
     };
@@ -227,8 +228,8 @@ pub fn render<S: Show + Ring>(
             out.push_str(&format!("Convention: {CONVENTION}\n"));
             out.push_str(&format!(
                 "omega1 = {}\nomega2 = {}\n",
-                nf.omega1.show(Style::Text),
-                nf.omega2.show(Style::Text)
+                paper_omegas(nf).0.show(Style::Text),
+                paper_omegas(nf).1.show(Style::Text)
             ));
             for k in 1..=nf.order as usize {
                 out.push_str(&format!("H{} = {}\n", 2 * k, nf.h[k].show_as(Style::Text)));
@@ -262,8 +263,8 @@ pub fn latex_body<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>) 
         "\\noindent Normal form of eq.~(HamToBeNormaled) through $H_{{{}}}$, {what}. \
          $\\omega_1 = {}$, $\\omega_2 = {}$.\n{body}",
         2 * nf.order,
-        nf.omega1.show(Style::Latex),
-        nf.omega2.show(Style::Latex)
+        paper_omegas(nf).0.show(Style::Latex),
+        paper_omegas(nf).1.show(Style::Latex)
     )
 }
 

@@ -5,7 +5,7 @@ use super::{errata, normal_form, periods, twist};
 use crate::output::{json, latex_document, tex_text, Format};
 use crate::Outcome;
 use kamnf_birkhoff::consolidate::symbolic_fast;
-use kamnf_birkhoff::normal_form::second_route;
+use kamnf_birkhoff::invariant_route::route::second_route;
 use kamnf_birkhoff::{checks, Params};
 use kamnf_poly::Rat;
 use serde::Serialize;

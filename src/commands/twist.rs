@@ -3,7 +3,7 @@
 
 use crate::output::{json, latex_document, tex_text, Format};
 use crate::Outcome;
-use kamnf_poly::{MPoly, Show, Style};
+use kamnf_poly::{MPoly, Param, Show, Style};
 use kamnf_twist::check::check;
 use kamnf_twist::determinants::Determinant;
 use kamnf_twist::prove::{check_order, prove, Twist, MAX_ORDER, MIN_ORDER};
@@ -95,7 +95,7 @@ fn conclusion(c: &str, ok: bool) -> String {
 }
 
 /// `{"4": "...", "6": ...}` in numeric order.
-struct DMap<'a>(&'a [Determinant]);
+struct DMap<'a>(&'a [Determinant<Param>]);
 
 impl Serialize for DMap<'_> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
@@ -128,7 +128,7 @@ struct Json<'a> {
 
 /// One determinant in the paper's factored style, the polynomial factor broken over lines
 /// (four terms a line).
-fn latex_determinant(d: &Determinant) -> String {
+fn latex_determinant(d: &Determinant<Param>) -> String {
     let f = d.d.factored();
     let names = ["(f_{1} + f_{2})", "(f_{1} - f_{2})"];
     let mut pre = String::new();
@@ -171,7 +171,7 @@ fn latex_determinant(d: &Determinant) -> String {
 
 /// The LaTeX body: determinants, claims, conclusion.
 pub fn latex_body(
-    dets: &[Determinant],
+    dets: &[Determinant<Param>],
     proof: &kamnf_twist::Proof,
     verdicts: &[kamnf_twist::check::Verdict],
     ok: bool,

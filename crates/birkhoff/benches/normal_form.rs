@@ -14,7 +14,8 @@
 
 use criterion::{black_box, Criterion, SamplingMode};
 use kamnf_birkhoff::consolidate::symbolic_fast;
-use kamnf_birkhoff::{normal_form, Params};
+use kamnf_birkhoff::invariant_route::route::normal_form;
+use kamnf_birkhoff::Params;
 use kamnf_poly::{MPoly, Rat, Ring};
 use std::time::Duration;
 

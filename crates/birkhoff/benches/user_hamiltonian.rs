@@ -15,7 +15,8 @@
 
 use criterion::{black_box, Criterion, SamplingMode};
 use kamnf_birkhoff::lie_certificate::certify;
-use kamnf_birkhoff::user_hamiltonian::{normal_form, UserHamiltonian, UserNormalForm};
+use kamnf_birkhoff::user_hamiltonian::{normal_form, UserHamiltonian};
+use kamnf_birkhoff::NormalForm;
 use kamnf_poly::{Rat, Ring};
 use std::time::Duration;
 
@@ -25,7 +26,7 @@ const DENSE: &str =
 
 const ORDERS: [u32; 2] = [4, 5];
 
-fn check_line(nf: &UserNormalForm) -> String {
+fn check_line(nf: &NormalForm<Rat>) -> String {
     let n = nf.order as usize;
     let terms: Vec<usize> = nf.h[1..].iter().map(|p| p.len()).collect();
     let value = nf.h[n]
@@ -36,12 +37,13 @@ fn check_line(nf: &UserNormalForm) -> String {
 
 fn main() {
     let mut c = Criterion::default().configure_from_args();
-    let cases: Vec<(u32, UserHamiltonian, UserNormalForm)> = ORDERS
+    let cases: Vec<(u32, UserHamiltonian, NormalForm<Rat>)> = ORDERS
         .iter()
         .map(|&n| {
             let h = UserHamiltonian::parse(DENSE, n).expect("a valid Hamiltonian");
             let nf = normal_form(&h).expect("non-resonant through H10");
-            let cert = certify(&h.h, &nf.generators, &nf.h, 2 * n).expect("the certificate holds");
+            let cert = certify(&h.h, nf.complex_generators(), &nf.h, 2 * n)
+                .expect("the certificate holds");
             println!("{}", check_line(&nf));
             println!(
                 "check user H{}: certificate: {} coefficients compared",
@@ -73,7 +75,7 @@ fn main() {
                 .warm_up_time(Duration::from_millis(500));
             g.bench_function(format!("N{n}"), |b| {
                 b.iter(|| {
-                    certify(black_box(&h.h), &nf.generators, &nf.h, 2 * n)
+                    certify(black_box(&h.h), nf.complex_generators(), &nf.h, 2 * n)
                         .expect("the certificate holds")
                 })
             });

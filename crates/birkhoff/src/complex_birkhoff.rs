@@ -2,7 +2,7 @@
 //! complex coordinates, for any 2-degree-of-freedom polynomial Hamiltonian in (Q1, P1, Q2, P2)
 //! whose quadratic part is `omega1 (Q1^2+P1^2)/2 - omega2 (Q2^2+P2^2)/2`.
 //!
-//! With `x_j = Q_j + i P_j`, `y_j = Q_j - i P_j` the bracket of [`crate::invariants`] is
+//! With `x_j = Q_j + i P_j`, `y_j = Q_j - i P_j` the bracket of [`crate::invariant_route::invariants`] is
 //! `{F, G} = 2i sum_j (dF/dx_j dG/dy_j - dF/dy_j dG/dx_j)`, and `{m, H2} = lambda(m) m` for a
 //! monomial `m = x1^a y1^b x2^c y2^d` with `lambda = i (omega1 (a-b) - omega2 (c-d))`. Every
 //! monomial with `lambda != 0` is removed; what remains must be a function of
@@ -161,9 +161,10 @@ pub fn normalize_until_resonance<C: ComplexField>(
             }
         }
         let g = MPoly::from_terms(&xy, g)?;
-        parts = crate::lie_series::lie_transform(&parts, &g, d - 2, bracket, |j| {
-            C::from_i64(j).inv().expect("j invertible")
-        });
+        parts =
+            crate::invariant_route::lie_series::lie_transform(&parts, &g, d - 2, bracket, |j| {
+                C::from_i64(j).inv().expect("j invertible")
+            });
         // The transform leaves only the kept terms at degree d: exactly (checked), or up to
         // rounding residues of the removed ones, which are dropped.
         let kept = MPoly::from_terms(&xy, kept)?;

@@ -63,7 +63,7 @@ pub struct Certificate {
 }
 
 /// `{F, G} = sum_j dF/dp_j dG/dq_j - dF/dq_j dG/dp_j` in (q1, p1, q2, p2), the bracket of
-/// [`crate::invariants`] (in complex coordinates it is `2i sum (F_x G_y - F_y G_x)`).
+/// [`crate::invariant_route::invariants`] (in complex coordinates it is `2i sum (F_x G_y - F_y G_x)`).
 pub fn poisson(f: &MPoly<Rat>, g: &MPoly<Rat>) -> MPoly<Rat> {
     let mut acc = MPoly::zero(f.vars());
     for j in 0..2 {
@@ -159,7 +159,7 @@ pub fn normal_form_in_qp(parts: &[MPoly<Rat>]) -> Result<MPoly<Rat>, Rejection> 
 
 /// Checks that `exp(ad G_{2N}) ... exp(ad G_3) h` equals `sum_k normal_form[k]` (in I1, I2)
 /// through `max_degree`; `generators[d]` is the generating function of degree d in
-/// (x1, y1, x2, y2), as [`crate::user_hamiltonian::UserNormalForm::generators`] holds them.
+/// (x1, y1, x2, y2), as [`crate::normal_form::NormalForm::complex_generators`] holds them.
 pub fn certify(
     h: &MPoly<Rat>,
     generators: &[MPoly<Gauss>],

@@ -1,163 +1,112 @@
-//! The normal form of eq. (HamToBeNormaled), by the invariant route (steps 1-4), with the
-//! independent complex Birkhoff route (step 5) for cross-checks, and evaluation (step 6).
+//! The engine's one normal-form type: `H = H2 + H4(I) + ... + H_2N(I)` in the actions, for any
+//! coefficient ring and any number of degrees of freedom, with its convention carried as data
+//! (signed frequencies and action names) so that every consumer reads it the same way.
 
-use crate::complex_birkhoff;
-use crate::hamiltonian::hamiltonian_rot;
-use crate::invariants::{self, reduce, V3, V4, W1, W2};
-use crate::lie_series::normalize;
-use crate::linear::hamiltonian_qp;
-use crate::scalar::{Params, Scalar};
-use kamnf_poly::{Error, MPoly, Param, Rat, Vars};
+use kamnf_poly::{Error, Gauss, MPoly, Param, Rat, Ring, Vars};
 use std::sync::Arc;
 
-/// The largest order N (normal form through H_{2N}) the command line accepts; packed
-/// exponents and running times are comfortable well past it.
-pub const MAX_ORDER: u32 = 24;
-
-/// The convention every output states.
-pub const CONVENTION: &str = "Normal form in the coordinates (Q1,P1,Q2,P2) of the paper's linear normal form, \
-treated with the canonical bracket: the symplectic multiplier 4(f1-f2)(f1+f2) is ignored, as in the paper, \
-so H2 = omega1*w1 - omega2*w2 with omega_j = 4(f1-f2)(f1+f2)*f_j; w_j = (Q_j^2+P_j^2)/2.";
-
-/// H_2, H_4, ..., H_{2N} as polynomials in (w1, w2).
+/// A Birkhoff normal form through `H_{2N}`.
+///
+/// Convention: `H2 = sum_j omega[j] I_j` with signed frequencies `omega[j]` (a negative one is
+/// an oscillator of negative Krein signature), `I_j = (Q_j^2 + P_j^2)/2` in the normalising
+/// coordinates, and `h[k]` homogeneous of degree k in the actions. The paper's
+/// `H2 = omega1 w1 - omega2 w2` (omega1, omega2 > 0) is `omega = [omega1, -omega2]` with actions
+/// named w1, w2.
 #[derive(Clone, Debug)]
-pub struct NormalForm<S> {
+pub struct NormalForm<R> {
     /// N: the normal form runs through H_{2N}.
     pub order: u32,
-    pub omega1: S,
-    pub omega2: S,
-    /// `h[k]` = H_{2k} in the variables (w1, w2), k = 0..=N (h[0] = 0, h[1] = H_2).
-    pub h: Vec<MPoly<S>>,
-    /// The generating function of step k, in (w1, w2, v3, v4) with v3 = sqrt2 w3, v4 = sqrt2 w4.
-    pub generators: Vec<MPoly<S>>,
+    /// The signed frequencies, one per degree of freedom.
+    pub omega: Vec<R>,
+    /// The action variables, one per degree of freedom, in the order of `omega`.
+    pub actions: Arc<Vars>,
+    /// `h[k]` = H_{2k} in the actions, k = 0..=N (`h[0] = 0`, `h[1] = H2`).
+    pub h: Vec<MPoly<R>>,
+    /// The generating functions of the normalising transformation, as the route made them.
+    pub generators: Generators<R>,
 }
 
-/// The variables w1, w2 of a normal form.
-pub fn w_vars() -> Arc<Vars> {
-    Vars::new(&["w1", "w2"]).expect("valid names")
-}
-
-/// rho, sigma, tau, lambda in the invariants, from the coordinate change of step 2:
-/// `rho = 8F^2 (w1 + w2 + v4)`, `sigma = 2G^2 (w1 + w2 - v4)`, `tau = -4FG v3`,
-/// `lambda = 4FG (w2 - w1)`, F = f1+f2, G = f1-f2.
-pub fn rot_in_invariants<S: Scalar>(p: &Params<S>) -> Vec<MPoly<S>> {
-    let v = invariants::vars();
-    let x = |i| MPoly::<S>::var(&v, i);
-    let (f, g) = (p.sum(), p.diff());
-    let fg = S::from_i64(4).mul(&f).mul(&g);
-    vec![
-        (x(W1) + x(W2) + x(V4)).scale(&S::from_i64(8).mul(&f).mul(&f)),
-        (x(W1) + x(W2) - x(V4)).scale(&S::from_i64(2).mul(&g).mul(&g)),
-        x(V3).scale(&fg.neg()),
-        (x(W2) - x(W1)).scale(&fg),
-    ]
-}
-
-/// The Hamiltonian through degree N in (w1, w2, v3, v4), reduced.
-pub fn hamiltonian_invariants<S: Scalar>(p: &Params<S>, n: u32) -> Result<MPoly<S>, Error> {
-    Ok(reduce(
-        &hamiltonian_rot(p, n)?.compose(&rot_in_invariants(p))?,
-    ))
-}
-
-fn check_order(n: u32) -> Result<(), Error> {
-    if !(2..=MAX_ORDER).contains(&n) {
-        return Err(Error::Parse(format!(
-            "order {n} is out of range: the normal form order N must be 2..={MAX_ORDER} (H4..H{})",
-            2 * MAX_ORDER
-        )));
-    }
-    Ok(())
-}
-
-/// The normal form through H_{2N} by the invariant route.
-pub fn normal_form<S: Scalar>(p: &Params<S>, n: u32) -> Result<NormalForm<S>, Error> {
-    check_order(n)?;
-    let h = hamiltonian_invariants(p, n)?;
-    let (o1, o2) = (p.omega1(), p.omega2());
-    let nf = normalize(&h, n, &o1, &o2)?;
-    let wv = w_vars();
-    let h =
-        nf.h.iter()
-            .map(|part| {
-                debug_assert!(
-                    part.degree_in(V3).unwrap_or(0) == 0 && part.degree_in(V4).unwrap_or(0) == 0
-                );
-                MPoly::from_terms(
-                    &wv,
-                    part.terms().map(|(e, c)| (vec![e[W1], e[W2]], c.clone())),
-                )
-            })
-            .collect::<Result<_, _>>()?;
-    Ok(NormalForm {
-        order: n,
-        omega1: o1,
-        omega2: o2,
-        h,
-        generators: nf.g,
-    })
-}
-
-/// The symbolic normal form in f1, f2, mu.
-pub fn symbolic(n: u32) -> Result<NormalForm<Param>, Error> {
-    normal_form(&Params::symbolic(), n)
-}
-
-/// The second route at a rational point: complex Birkhoff normal form of the Hamiltonian in
-/// (Q1, P1, Q2, P2); returns H_{2k} in (w1, w2) for k = 0..=N.
-pub fn second_route(p: &Params<Rat>, n: u32) -> Result<Vec<MPoly<Rat>>, Error> {
-    check_order(n)?;
-    let h = hamiltonian_qp(p, n)?;
-    let parts = complex_birkhoff::normalize_rational(&h, &p.omega1(), &p.omega2(), 2 * n)?;
-    Ok((0..=n as usize).map(|k| parts[2 * k].clone()).collect())
-}
-
-/// The second route in floating point.
-pub fn second_route_f64(p: &Params<f64>, n: u32) -> Result<Vec<MPoly<f64>>, Error> {
-    check_order(n)?;
-    let h = hamiltonian_qp(p, n)?;
-    let parts = complex_birkhoff::normalize_f64(&h, p.omega1(), p.omega2(), 2 * n)?;
-    Ok((0..=n as usize).map(|k| parts[2 * k].clone()).collect())
+/// The generating functions of a normal form, in the coordinates of the route that made them.
+#[derive(Clone, Debug)]
+pub enum Generators<R> {
+    /// Not computed.
+    None,
+    /// The paper's invariant route: the generating function of step k in the SO(2)
+    /// invariants (w1, w2, v3, v4), entry k for k = 0..=N (entries 0 and 1 zero).
+    Invariants(Vec<MPoly<R>>),
+    /// The complex Birkhoff route: `g[d]` of degree d = 3..=2N in `x_j = q_j + i p_j`,
+    /// `y_j = q_j - i p_j` (variables x1, y1, x2, y2, ...), entries 0..=2 zero. The normal
+    /// form is `exp(ad g[2N]) ... exp(ad g[3]) H` with `ad G = {G, .}` and
+    /// `{F, G} = sum_j dF/dp_j dG/dq_j - dF/dq_j dG/dp_j`.
+    Complex(Vec<MPoly<Gauss>>),
 }
 
 impl NormalForm<Param> {
-    /// The exact normal form at a rational point (f1, f2, mu).
-    pub fn at(&self, point: &[Rat; 3]) -> Result<NormalForm<Rat>, Error> {
-        let ev = |p: &MPoly<Param>| -> Result<MPoly<Rat>, Error> {
-            let t: Vec<(Vec<u32>, Rat)> = p
+    /// The exact normal form at a rational point of the parameter space.
+    pub fn at(&self, point: &[Rat]) -> Result<NormalForm<Rat>, Error> {
+        self.try_map(|c| c.eval(point))
+    }
+
+    /// The normal form in floating point at a point of the parameter space.
+    pub fn at_f64(&self, point: &[f64]) -> Result<NormalForm<f64>, Error> {
+        self.try_map(|c| c.eval_f64(point))
+    }
+}
+
+impl<R: Ring> NormalForm<R> {
+    /// The number of degrees of freedom.
+    pub fn degrees_of_freedom(&self) -> usize {
+        self.omega.len()
+    }
+
+    /// `H2 + H4 + ... + H_{2k}` (the truncated normal form `H^nf_{2k}`).
+    pub fn truncated(&self, k: usize) -> MPoly<R> {
+        self.h[..=k.min(self.order as usize)]
+            .iter()
+            .fold(MPoly::zero(&self.actions), |a, p| &a + p)
+    }
+
+    /// The generating functions of the invariant route (empty for any other route).
+    pub fn invariant_generators(&self) -> &[MPoly<R>] {
+        match &self.generators {
+            Generators::Invariants(g) => g,
+            _ => &[],
+        }
+    }
+
+    /// The generating functions of the complex Birkhoff route (empty for any other route).
+    pub fn complex_generators(&self) -> &[MPoly<Gauss>] {
+        match &self.generators {
+            Generators::Complex(g) => g,
+            _ => &[],
+        }
+    }
+
+    /// The same normal form with every coefficient mapped by `f` (evaluation at a point,
+    /// conversion to floating point); complex-route generators, exact data over Q(i), are kept.
+    pub fn try_map<T: Ring>(
+        &self,
+        f: impl Fn(&R) -> Result<T, Error>,
+    ) -> Result<NormalForm<T>, Error> {
+        let map = |p: &MPoly<R>| -> Result<MPoly<T>, Error> {
+            let t: Vec<(Vec<u32>, T)> = p
                 .terms()
-                .map(|(e, c)| Ok((e, c.eval(point)?)))
+                .map(|(e, c)| Ok((e, f(c)?)))
                 .collect::<Result<_, Error>>()?;
             MPoly::from_terms(p.vars(), t)
         };
         Ok(NormalForm {
             order: self.order,
-            omega1: self.omega1.eval(point)?,
-            omega2: self.omega2.eval(point)?,
-            h: self.h.iter().map(ev).collect::<Result<_, _>>()?,
-            generators: self.generators.iter().map(ev).collect::<Result<_, _>>()?,
+            omega: self.omega.iter().map(&f).collect::<Result<_, _>>()?,
+            actions: self.actions.clone(),
+            h: self.h.iter().map(map).collect::<Result<_, _>>()?,
+            generators: match &self.generators {
+                Generators::None => Generators::None,
+                Generators::Invariants(g) => {
+                    Generators::Invariants(g.iter().map(map).collect::<Result<_, _>>()?)
+                }
+                Generators::Complex(g) => Generators::Complex(g.clone()),
+            },
         })
-    }
-    /// The normal form's coefficients in floating point at (f1, f2, mu).
-    pub fn at_f64(&self, point: &[f64; 3]) -> Result<Vec<MPoly<f64>>, Error> {
-        self.h
-            .iter()
-            .map(|p| {
-                let t: Vec<(Vec<u32>, f64)> = p
-                    .terms()
-                    .map(|(e, c)| Ok((e, c.eval_f64(point)?)))
-                    .collect::<Result<_, Error>>()?;
-                MPoly::from_terms(p.vars(), t)
-            })
-            .collect()
-    }
-}
-
-impl<S: Scalar> NormalForm<S> {
-    /// `H2 + H4 + ... + H_{2k}` (the truncated normal form `H^nf_{2k}` of eq. (nfs)).
-    pub fn truncated(&self, k: usize) -> MPoly<S> {
-        self.h[..=k.min(self.order as usize)]
-            .iter()
-            .fold(MPoly::zero(&w_vars()), |a, p| &a + p)
     }
 }

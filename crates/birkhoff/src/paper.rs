@@ -9,9 +9,10 @@
 //! the w's cannot be meant: the paper defines A32, which is A31 with f1 and f2 exchanged, and
 //! H6 has no other place for it.
 
-use crate::linear::linearisation;
-use crate::normal_form::{second_route, w_vars, NormalForm};
-use crate::scalar::Params;
+use crate::invariant_route::linear::linearisation;
+use crate::invariant_route::route::{paper_omegas, second_route, w_vars};
+use crate::invariant_route::scalar::Params;
+use crate::normal_form::NormalForm;
 use kamnf_poly::parse::parse_param;
 use kamnf_poly::{Error, MPoly, Param, ParamSpace, Rat, Ring, Show, Style};
 use serde::Serialize;
@@ -265,7 +266,8 @@ pub fn normal_form_errata(nf: &NormalForm<Param>) -> Result<Vec<Erratum>, Error>
             .find(|(k, _)| *k == ph.k)
             .map(|(_, s)| parse_param(&space, s))
             .transpose()?;
-        let d_of = |h: &MPoly<Param>| twist_determinant(h, &nf.omega1, &nf.omega2);
+        let (omega1, omega2) = paper_omegas(nf);
+        let d_of = |h: &MPoly<Param>| twist_determinant(h, &omega1, &omega2);
         let d_verdict = match &printed_d {
             Some(d) => format!(
                 "Computed: D{k2} = H{k2}(omega2, omega1) from the engine's H{k2} {} the printed D{k2}; from the printed H{k2} it {}.",

@@ -18,19 +18,19 @@
 //! can be computed. No floating point is used anywhere here.
 //!
 //! ```
-//! use kamnf_birkhoff::{arnold, lie_certificate, user_hamiltonian::{normal_form, UserHamiltonian}};
+//! use kamnf_birkhoff::{lie_certificate, user_hamiltonian::{normal_form, UserHamiltonian}};
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
 //! let h = UserHamiltonian::parse("(q1^2+p1^2)/2 - 3/5*(q2^2+p2^2)/2 + q1^4", 3)?;
 //! let nf = normal_form(&h)?;
 //! assert_eq!(nf.h[2].to_string(), "3/2*I1^2"); // the average of q1^4 = 4 I1^2 cos^4
-//! lie_certificate::certify(&h.h, &nf.generators, &nf.h, 6)?;
-//! let v = arnold::verdict(&nf, &arnold::twist_determinants(&nf));
-//! assert_eq!(v.theorem, Some(arnold::Theorem::Arnold)); // D4 = 27/50 != 0
+//! assert_eq!(nf.omega[1].to_string(), "-3/5"); // signed frequencies
+//! lie_certificate::certify(&h.h, nf.complex_generators(), &nf.h, 6)?;
 //! # Ok(())
 //! # }
 //! ```
 
 use crate::complex_birkhoff;
+use crate::normal_form::{Generators, NormalForm};
 use kamnf_poly::parse::{parse, Target};
 use kamnf_poly::{Error, Field, Gauss, Int, MPoly, Rat, Ring, Show, Style, Vars};
 use std::fmt;
@@ -457,30 +457,13 @@ pub fn frequencies(h2: &MPoly<Rat>) -> Result<[Rat; 2], UserError> {
     Ok([out[0].clone(), out[1].clone()])
 }
 
-/// The Birkhoff normal form of a [`UserHamiltonian`].
-#[derive(Clone, Debug)]
-pub struct UserNormalForm {
-    /// N: the normal form runs through H_{2N}.
-    pub order: u32,
-    pub omega1: Rat,
-    pub omega2: Rat,
-    /// `h[k]` = H_{2k} in (I1, I2), k = 0..=N (`h[0] = 0`, `h[1] = omega1 I1 + omega2 I2`).
-    pub h: Vec<MPoly<Rat>>,
-    /// The generating functions of the engine, `generators[d]` of degree d = 3..=2N in the
-    /// complex coordinates `x_j = q_j + i p_j`, `y_j = q_j - i p_j` (variables x1, y1, x2,
-    /// y2); entries 0..=2 are zero. The normal form is
-    /// `exp(ad G_{2N}) ... exp(ad G_3) H` with `ad G = {G, .}`,
-    /// `{F, G} = sum_j dF/dp_j dG/dq_j - dF/dq_j dG/dp_j`; [`crate::lie_certificate`] checks it.
-    pub generators: Vec<MPoly<Gauss>>,
-}
-
 /// The normal form through H_{2N} with [`complex_birkhoff::normalize_until_resonance`] over
 /// Q(i).
 ///
 /// The engine's convention is `H2 = omega1 (Q1^2+P1^2)/2 - omega2 (Q2^2+P2^2)/2`, so it is
 /// called with `(a1, -a2)`; its removed monomial `x1^a y1^b x2^c y2^d` then has the divisor
 /// `i (a1 (a-b) + a2 (c-d))`, zero exactly on the resonances `k1 a1 + k2 a2 = 0`.
-pub fn normal_form(h: &UserHamiltonian) -> Result<UserNormalForm, UserError> {
+pub fn normal_form(h: &UserHamiltonian) -> Result<NormalForm<Rat>, UserError> {
     let hg = h.h.map_coeffs(|c| Gauss::from_rat(c.clone()));
     let (nf, blocked) = complex_birkhoff::normalize_until_resonance(
         &hg,
@@ -515,12 +498,12 @@ pub fn normal_form(h: &UserHamiltonian) -> Result<UserNormalForm, UserError> {
             return Err(UserError::Engine(format!("odd degree {d} survived")));
         }
     }
-    Ok(UserNormalForm {
+    Ok(NormalForm {
         order: h.order,
-        omega1: h.omega1.clone(),
-        omega2: h.omega2.clone(),
+        omega: vec![h.omega1.clone(), h.omega2.clone()],
+        actions: av,
         h: parts,
-        generators: nf.g,
+        generators: Generators::Complex(nf.g),
     })
 }
 

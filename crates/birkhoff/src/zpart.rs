@@ -8,7 +8,7 @@
 //! (machine or multi-word accumulators), and the only gcds are those that shrink the common
 //! denominator, which stop at the first coefficient sharing no factor with it.
 
-use crate::reversible::{join_v4, mono, split_v4, EvenPoly};
+use crate::invariant_route::reversible::{join_v4, mono, split_v4, EvenPoly};
 use kamnf_poly::{Int, MPoly, Rat, Ring};
 
 /// `num / den` with `den > 0`.

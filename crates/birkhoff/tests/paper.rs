@@ -55,13 +55,13 @@ fn printed_d4_d6_d8_are_the_engines() {
     use kamnf_poly::{parse::parse_param, ParamSpace};
     let nf = symbolic(4).unwrap();
     let s = ParamSpace::standard();
+    let (omega1, omega2) = kamnf_birkhoff::invariant_route::route::paper_omegas(&nf);
     for (k, printed) in PRINTED_D {
-        let d = twist_determinant(&nf.h[*k], &nf.omega1, &nf.omega2).unwrap();
+        let d = twist_determinant(&nf.h[*k], &omega1, &omega2).unwrap();
         assert_eq!(d, parse_param(&s, printed).unwrap(), "D{}", 2 * k);
         // and the printed H, read literally, would give a different D
         let ph = PRINTED_H.iter().find(|p| p.k == *k).unwrap();
-        let literal =
-            twist_determinant(&read_printed(ph).unwrap().h, &nf.omega1, &nf.omega2).unwrap();
+        let literal = twist_determinant(&read_printed(ph).unwrap().h, &omega1, &omega2).unwrap();
         assert_ne!(literal, d, "D{} from the printed H", 2 * k);
     }
 }

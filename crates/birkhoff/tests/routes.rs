@@ -1,7 +1,9 @@
 //! The two routes to the normal form agree: the invariant Lie-series route (symbolic, then
 //! evaluated; and directly at the point) and the complex Birkhoff route in (Q, P).
 
-use kamnf_birkhoff::normal_form::{normal_form, second_route, second_route_f64, symbolic};
+use kamnf_birkhoff::invariant_route::route::{
+    normal_form, second_route, second_route_f64, symbolic,
+};
 use kamnf_birkhoff::Params;
 use kamnf_poly::Rat;
 
@@ -46,7 +48,7 @@ fn symbolic_normal_form_specialises_to_the_pointwise_one() {
 fn floating_point_routes_agree_with_the_exact_one() {
     let s = symbolic(4).unwrap();
     let (f1, f2, mu) = (5f64.sqrt() / 2.0, 1.0, 0.5);
-    let a = s.at_f64(&[f1, f2, mu]).unwrap();
+    let a = s.at_f64(&[f1, f2, mu]).unwrap().h;
     let b = second_route_f64(&Params { f1, f2, mu }, 4).unwrap();
     for k in 1..=4 {
         for ((ea, ca), (eb, cb)) in a[k].terms().zip(b[k].terms()) {
@@ -85,11 +87,14 @@ fn consolidated_route_returns_the_direct_routes_generating_functions() {
     for n in 2..=4 {
         let direct = symbolic(n).unwrap();
         let fast = kamnf_birkhoff::consolidate::symbolic_fast_with_generators(n).unwrap();
-        assert_eq!(direct.generators.len(), fast.generators.len());
+        assert_eq!(
+            direct.invariant_generators().len(),
+            fast.invariant_generators().len()
+        );
         for k in 2..=n as usize {
             assert_eq!(
-                direct.generators[k],
-                fast.generators[k],
+                direct.invariant_generators()[k],
+                fast.invariant_generators()[k],
                 "G{} at order {n}",
                 2 * k
             );

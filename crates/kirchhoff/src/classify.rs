@@ -3,7 +3,6 @@
 
 use crate::spectrum::{critical_pe, Cx, Equilibrium};
 use kamnf_birkhoff::consolidate::symbolic_fast;
-use kamnf_birkhoff::paper::twist_determinant;
 use kamnf_poly::{Param, ToF64};
 use serde::Serialize;
 
@@ -135,12 +134,11 @@ impl TwistDeterminants {
     /// The normal form through H8 and its determinants D4, D6, D8.
     pub fn new() -> Result<Self, String> {
         let nf = symbolic_fast(4).map_err(|e| e.to_string())?;
-        let mut d = Vec::new();
-        for k in 2..=4usize {
-            let dk =
-                twist_determinant(&nf.h[k], &nf.omega1, &nf.omega2).map_err(|e| e.to_string())?;
-            d.push((format!("D{}", 2 * k), dk));
-        }
+        let d = kamnf_twist::determinants::determinants(&nf)
+            .map_err(|e| e.to_string())?
+            .into_iter()
+            .map(|dk| (format!("D{}", dk.index), dk.d))
+            .collect();
         Ok(TwistDeterminants { d })
     }
 

@@ -12,24 +12,35 @@ pub const F2: usize = 1;
 pub const MU: usize = 2;
 
 /// One determinant `D_{2k}` (`index` = 2k).
-#[derive(Clone, Debug)]
-pub struct Determinant {
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Determinant<R> {
     pub index: u32,
-    pub d: Param,
+    pub d: R,
 }
 
-/// `H(w1 = omega2, w2 = omega1)`: the twist determinant of a normal-form part `H` in (w1, w2).
-pub fn twist_determinant(h: &MPoly<Param>, omega1: &Param, omega2: &Param) -> Result<Param, Error> {
-    h.eval(&[omega2.clone(), omega1.clone()])
+/// The twist determinant of a normal-form part `H_2k` in the actions (I1, I2) of a normal
+/// form with `H2 = omega[0] I1 + omega[1] I2`: `D_2k = H_2k(I1 = -omega[1], I2 = omega[0])`,
+/// the value of `H_2k` on the direction of the line `H2 = 0` in the action plane (Arnold's
+/// isoenergetic condition on the energy level `H = 0`).
+///
+/// This is the one convention of kamnf: for the paper's `H2 = omega1 w1 - omega2 w2`
+/// (`omega = [omega1, -omega2]`, omega1, omega2 > 0) it is `H_2k(w1 = omega2, w2 = omega1)`,
+/// the D of step 4 of the proof of Theorem Th:KAMUWV. Only 2 degrees of freedom have it.
+pub fn twist_determinant<R: Ring>(h2k: &MPoly<R>, omega: &[R]) -> Result<R, Error> {
+    match omega {
+        [o1, o2] => h2k.eval(&[o2.neg(), o1.clone()]),
+        _ => Err(Error::Arity(omega.len(), 2)),
+    }
 }
 
-/// `D_4, D_6, ..., D_{2N}` of a symbolic normal form through `H_{2N}`.
-pub fn determinants(nf: &NormalForm<Param>) -> Result<Vec<Determinant>, Error> {
+/// `D_4, D_6, ..., D_{2N}` of a 2-degree-of-freedom normal form through `H_{2N}` (none for
+/// N = 1), over any coefficient ring.
+pub fn determinants<R: Ring>(nf: &NormalForm<R>) -> Result<Vec<Determinant<R>>, Error> {
     (2..=nf.order as usize)
         .map(|k| {
             Ok(Determinant {
                 index: 2 * k as u32,
-                d: twist_determinant(&nf.h[k], &nf.omega1, &nf.omega2)?,
+                d: twist_determinant(&nf.h[k], &nf.omega)?,
             })
         })
         .collect()
@@ -145,7 +156,7 @@ mod tests {
     fn common_denominator_recombines() {
         let s = ParamSpace::standard();
         let f1 = s.param("f1").unwrap();
-        let w = kamnf_birkhoff::normal_form::w_vars();
+        let w = kamnf_birkhoff::invariant_route::route::w_vars();
         let part = MPoly::var(&w, 0).scale(&f1.div_factor(1, 2));
         let (h, den) = common_denominator(&part).unwrap();
         assert_eq!(den, [0, 2]);

@@ -20,6 +20,7 @@ pub mod elimination;
 pub mod modular;
 pub mod paper;
 pub mod prove;
+pub mod verdict;
 
 pub use certificate::{Claim, Evidence, Proof};
 pub use check::{all_verified, check};

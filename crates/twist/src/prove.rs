@@ -8,6 +8,7 @@ use crate::determinants::{
 };
 use crate::elimination::{eliminate, linear_factors, show_factored, split_linear_factors};
 use crate::paper;
+use kamnf_birkhoff::invariant_route::route::paper_omegas;
 use kamnf_birkhoff::NormalForm;
 use kamnf_poly::sturm::{count_roots, Bound, SturmSequence};
 use kamnf_poly::{Error, Field, Param, Rat, Ring, Style, UPoly};
@@ -23,7 +24,7 @@ pub const PRIMES: [u64; 3] = [1_000_003, 998_244_353, 2_147_483_647];
 
 /// The determinants and the proof.
 pub struct Twist {
-    pub determinants: Vec<Determinant>,
+    pub determinants: Vec<Determinant<Param>>,
     pub proof: Proof,
 }
 
@@ -146,8 +147,9 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist, Error> {
     check_order(nf.order).map_err(Error::Parse)?;
     let dets = determinants(nf)?;
     let mut claims: Vec<Claim> = Vec::new();
-    let (om1, _) = numerator_and_den(&nf.omega1);
-    let (om2, _) = numerator_and_den(&nf.omega2);
+    let (omega1, omega2) = paper_omegas(nf);
+    let (om1, _) = numerator_and_den(&omega1);
+    let (om2, _) = numerator_and_den(&omega2);
     // restrictions to f2 = 1, by index 2k
     let mut restricted: Vec<(u32, Vec<UPoly>)> = Vec::new();
 

@@ -1,9 +1,11 @@
 //! The exact checks of steps 2 and 3 as functions, so that tests and the report run the same
 //! code: each returns whether the identity holds.
 
-use crate::invariants::{bracket, bracket_matrix, qp_bracket, relation, to_qp, vars};
-use crate::linear::{hamiltonian_qp, qp_vars, symplectic_gram};
-use crate::scalar::Params;
+use crate::invariant_route::invariants::{
+    bracket, bracket_matrix, qp_bracket, relation, to_qp, vars,
+};
+use crate::invariant_route::linear::{hamiltonian_qp, qp_vars, symplectic_gram};
+use crate::invariant_route::scalar::Params;
 use kamnf_poly::{MPoly, Param, Rat, Ring};
 
 /// In (Q1, P1, Q2, P2) the symplectic form is `4(f1-f2)(f1+f2)` times the canonical one.

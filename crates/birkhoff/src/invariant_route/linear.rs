@@ -7,7 +7,7 @@
 //! that multiplier*: the Hamiltonian in (Q, P) is treated with the canonical bracket, which
 //! rescales time by `4(f1-f2)(f1+f2)`; so `omega_j = 4(f1-f2)(f1+f2) f_j`, not `f_j`.
 
-use crate::scalar::{Params, Scalar};
+use crate::invariant_route::scalar::{Params, Scalar};
 use kamnf_poly::{Error, MPoly, Vars};
 use std::sync::Arc;
 
@@ -44,7 +44,7 @@ pub fn coordinate_change<S: Scalar>(p: &Params<S>) -> Vec<MPoly<S>> {
 /// The Hamiltonian in (Q1, P1, Q2, P2): eq. (HamToBeNormaled) composed with the coordinate
 /// change, all terms of degree at most `2n`.
 pub fn hamiltonian_qp<S: Scalar>(p: &Params<S>, n: u32) -> Result<MPoly<S>, Error> {
-    crate::hamiltonian::hamiltonian_qu(p, n)?.compose(&coordinate_change(p))
+    crate::invariant_route::hamiltonian::hamiltonian_qu(p, n)?.compose(&coordinate_change(p))
 }
 
 /// `E^T J E` for the canonical `J` of (q1, q2, u1, u2): the symplectic form in the new basis.
@@ -63,7 +63,7 @@ pub fn symplectic_gram<S: Scalar>(p: &Params<S>) -> [[S; 4]; 4] {
 /// The linearisation `dx/dt = A x` of eq. (HamToBeNormaled) at the origin in (q1, q2, u1,
 /// u2), from the Hessian of the quadratic part: `A = J Hess(H2)`.
 pub fn linearisation<S: Scalar>(p: &Params<S>) -> Result<[[S; 4]; 4], Error> {
-    let h2 = crate::hamiltonian::hamiltonian_qu(p, 1)?;
+    let h2 = crate::invariant_route::hamiltonian::hamiltonian_qu(p, 1)?;
     let hess = |i: usize, j: usize| h2.derivative(i).derivative(j).constant_term();
     // dq_i/dt = dH/du_i, du_i/dt = -dH/dq_i
     Ok(std::array::from_fn(|r| {

@@ -10,7 +10,7 @@
 //! rotation invariants rho = |q|^2, sigma = |u|^2, tau = q.u, lambda = q1 u2 - q2 u1, which is
 //! what the invariant route of the normal form starts from. A test checks that they agree.
 
-use crate::scalar::{Params, Scalar};
+use crate::invariant_route::scalar::{Params, Scalar};
 use kamnf_poly::{Error, MPoly, Rat, Ring, Series, Vars};
 use std::sync::Arc;
 

@@ -1,15 +1,9 @@
 //! Twist determinants of a user's normal form and the stability verdict they give, each
 //! clause naming the theorem it uses.
 //!
-//! **Twist determinants.** With `H2 = omega1 I1 + omega2 I2` (frequencies of either sign, as
-//! [`crate::user_hamiltonian`] reads them), `D_2k = H_2k(I1 = omega2, I2 = -omega1)`: the
-//! value of `H_2k` on the direction `(omega2, -omega1)` of the line `H2 = 0` in the action
-//! plane (Arnold's isoenergetic condition restricted to the energy line `H = 0`). In the
-//! paper's convention `H2 = omega1 w1 - omega2 w2` (omega1, omega2 > 0, so `a1 = omega1`,
-//! `a2 = -omega2` here) the determinant is `D_2k = H_2k(w1 = omega2, w2 = omega1)`; since
-//! `H_2k` is homogeneous of degree k the two differ only by the sign `(-1)^k`:
-//! `H_2k(a2, -a1) = H_2k(-omega2, -omega1) = (-1)^k H_2k(omega2, omega1)`. D4 and D8 agree,
-//! D6 changes sign; whether a determinant vanishes does not depend on the convention.
+//! The twist determinants are those of [`crate::determinants`] (one convention everywhere:
+//! `D_2k = H_2k(I1 = -omega[1], I2 = omega[0])` for `H2 = omega[0] I1 + omega[1] I2`, the
+//! paper's `H_2k(omega2, omega1)`).
 //!
 //! **The theorems** (hypotheses as used here):
 //!
@@ -40,32 +34,10 @@
 //! If every computed `D_2k` vanishes the verdict is "undecided to order 2N": a higher order
 //! may decide, or the equilibrium may be unstable.
 
-use crate::user_hamiltonian::{Resonance, UserNormalForm};
-use kamnf_poly::{MPoly, Rat, Ring};
-
-/// `D_{index}`, index = 2k.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct TwistDeterminant {
-    pub index: u32,
-    pub value: Rat,
-}
-
-/// `D_2k = H_2k(I1 = omega2, I2 = -omega1)` for a part `H_2k` in (I1, I2) of a normal form
-/// with `H2 = omega1 I1 + omega2 I2`.
-pub fn twist_determinant(h2k: &MPoly<Rat>, omega1: &Rat, omega2: &Rat) -> Rat {
-    h2k.eval(&[omega2.clone(), omega1.neg()])
-        .expect("a normal form part in two variables")
-}
-
-/// `D_4, D_6, ..., D_2N` of a normal form through H_2N (none for N = 1).
-pub fn twist_determinants(nf: &UserNormalForm) -> Vec<TwistDeterminant> {
-    (2..=nf.order as usize)
-        .map(|k| TwistDeterminant {
-            index: 2 * k as u32,
-            value: twist_determinant(&nf.h[k], &nf.omega1, &nf.omega2),
-        })
-        .collect()
-}
+use crate::determinants::Determinant;
+use kamnf_birkhoff::user_hamiltonian::Resonance;
+use kamnf_birkhoff::NormalForm;
+use kamnf_poly::{Rat, Ring};
 
 /// The theorem a verdict uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -112,10 +84,10 @@ pub struct Verdict {
     pub statement: String,
 }
 
-/// The verdict for a normal form through H_2N with its determinants (from
-/// [`twist_determinants`]).
-pub fn verdict(nf: &UserNormalForm, dets: &[TwistDeterminant]) -> Verdict {
-    let (o1, o2) = (&nf.omega1, &nf.omega2);
+/// The verdict for a 2-degree-of-freedom normal form through H_2N with its determinants
+/// (from [`crate::determinants::determinants`]).
+pub fn verdict(nf: &NormalForm<Rat>, dets: &[Determinant<Rat>]) -> Verdict {
+    let (o1, o2) = (&nf.omega[0], &nf.omega[1]);
     if o1.signum() == o2.signum() {
         let kind = if o1.signum() > 0 {
             "minimum"
@@ -132,7 +104,7 @@ pub fn verdict(nf: &UserNormalForm, dets: &[TwistDeterminant]) -> Verdict {
             ),
         };
     }
-    let Some(first) = dets.iter().position(|d| !d.value.is_zero()) else {
+    let Some(first) = dets.iter().position(|d| !d.d.is_zero()) else {
         let why = if dets.is_empty() {
             "no twist determinant is computed at order 1 (try --order 2 or more)".to_string()
         } else {
@@ -183,7 +155,7 @@ pub fn verdict(nf: &UserNormalForm, dets: &[TwistDeterminant]) -> Verdict {
             d.index,
             resonance_clause(&Resonance::lowest(o1, o2), d.index, 2 * nf.order),
             d.index,
-            d.value
+            d.d
         ),
     }
 }
@@ -209,29 +181,27 @@ pub fn resonance_clause(r: &Resonance, degree: u32, computed: u32) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::user_hamiltonian::action_vars;
+    use crate::determinants::determinants;
+    use kamnf_birkhoff::normal_form::Generators;
+    use kamnf_birkhoff::user_hamiltonian::action_vars;
     use kamnf_poly::parse::parse_mpoly;
+    use kamnf_poly::MPoly;
 
-    fn nf(o1: &str, o2: &str, parts: &[&str]) -> UserNormalForm {
+    pub(crate) fn nf(o1: &str, o2: &str, parts: &[&str]) -> NormalForm<Rat> {
         let v = action_vars();
         let mut h = vec![MPoly::zero(&v)];
         h.extend(parts.iter().map(|p| parse_mpoly(&v, p).unwrap()));
-        UserNormalForm {
+        NormalForm {
             order: parts.len() as u32,
-            omega1: o1.parse().unwrap(),
-            omega2: o2.parse().unwrap(),
+            omega: vec![o1.parse().unwrap(), o2.parse().unwrap()],
+            actions: v,
             h,
-            generators: Vec::new(),
+            generators: Generators::None,
         }
     }
 
-    #[test]
-    fn determinant_is_h2k_on_the_energy_line() {
-        let n = nf("2", "-3", &["2*I1 - 3*I2", "I1^2 - I1*I2", "I2^3"]);
-        let d = twist_determinants(&n);
-        // at (I1, I2) = (omega2, -omega1) = (-3, -2): 9 - 6 = 3; (-2)^3 = -8
-        assert_eq!(d[0].value, Rat::from(3));
-        assert_eq!(d[1].value, Rat::from(-8));
+    fn twist_determinants(n: &NormalForm<Rat>) -> Vec<Determinant<Rat>> {
+        determinants(n).unwrap()
     }
 
     #[test]
@@ -245,7 +215,7 @@ mod tests {
         let v = verdict(&n, &twist_determinants(&n));
         assert_eq!(v.theorem, Some(Theorem::ArnoldMoser));
         assert!(
-            v.statement.contains("D4 = 0 and D6 = -1 != 0"),
+            v.statement.contains("D4 = 0 and D6 = 1 != 0"),
             "{}",
             v.statement
         );

@@ -5,9 +5,9 @@
 //! `H_k + {G, H_1} = N_k(w1, w2)`, and H becomes `exp(ad_G) H = H + {G,H} + {G,{G,H}}/2! + ...`,
 //! truncated at the requested order: `{G, H_i}` has degree `k + i - 1`.
 
-use crate::homological::solve;
-use crate::invariants::{bracket, reduce};
-use crate::scalar::Scalar;
+use crate::invariant_route::homological::solve;
+use crate::invariant_route::invariants::{bracket, reduce};
+use crate::invariant_route::scalar::Scalar;
 use crate::zpart::ZPart;
 use kamnf_poly::{Error, MPoly, Rat, Ring};
 
@@ -22,7 +22,7 @@ pub fn split<S: Scalar>(h: &MPoly<S>, n: u32) -> Vec<MPoly<S>> {
     let w = if h.vars().names().iter().any(|x| x == "v3") {
         w_weights(h.vars().len())
     } else {
-        // the even representation of crate::reversible: w1, w2, v4, parameters...
+        // the even representation of crate::invariant_route::reversible: w1, w2, v4, parameters...
         (0..h.vars().len()).map(|i| u32::from(i < 3)).collect()
     };
     (0..=n).map(|d| h.weighted_part(&w, d as u64)).collect()
@@ -78,7 +78,7 @@ pub fn lie_transform<R: Ring>(
 /// `omega1 w1 - omega2 w2`) through degree `n`.
 ///
 /// A Hamiltonian even in v3 (eq. (HamToBeNormaled) is) goes through
-/// [`crate::reversible::normalize`], with half the data and two products per bracket; the
+/// [`crate::invariant_route::reversible::normalize`], with half the data and two products per bracket; the
 /// result, generating functions included, is the same as [`normalize_general`]'s.
 pub fn normalize<S: Scalar>(
     h: &MPoly<S>,
@@ -88,7 +88,7 @@ pub fn normalize<S: Scalar>(
 ) -> Result<Normalized<S>, Error> {
     let big_omega = frequency_difference(omega1, omega2)?;
     let h = reduce(h);
-    let Some(he) = crate::reversible::to_even(&h) else {
+    let Some(he) = crate::invariant_route::reversible::to_even(&h) else {
         return normalize_general(&h, n, omega1, omega2);
     };
     let inv = S::one().div(&big_omega)?;
@@ -97,12 +97,12 @@ pub fn normalize<S: Scalar>(
     if let Some(r) = normalize_rat(&parts, &inv, &v) {
         return Ok(r);
     }
-    let (nf, gens) = crate::reversible::normalize(&parts, |p| p.scale(&inv));
+    let (nf, gens) = crate::invariant_route::reversible::normalize(&parts, |p| p.scale(&inv));
     Ok(Normalized {
         h: nf.iter().map(|p| p.embed(&v)).collect::<Result<_, _>>()?,
         g: gens
             .iter()
-            .map(|g| crate::reversible::odd_to_invariants(g, &v))
+            .map(|g| crate::invariant_route::reversible::odd_to_invariants(g, &v))
             .collect(),
     })
 }
@@ -122,7 +122,7 @@ fn normalize_rat<S: Scalar>(
         .collect::<Option<_>>()?;
     let inv = (inv_omega as &dyn Any).downcast_ref::<Rat>()?;
     let z: Vec<ZPart> = parts.into_iter().map(ZPart::from_rat).collect();
-    let (nf, gens) = crate::reversible::normalize(&z, |p| p.scale_rat(inv));
+    let (nf, gens) = crate::invariant_route::reversible::normalize(&z, |p| p.scale_rat(inv));
     let back = |p: MPoly<Rat>| -> MPoly<S> {
         *(Box::new(p) as Box<dyn Any>)
             .downcast::<MPoly<S>>()
@@ -137,7 +137,7 @@ fn normalize_rat<S: Scalar>(
             .iter()
             .map(|g| {
                 // over Z, one division per output term
-                let num = crate::reversible::odd_to_invariants(g.numer(), v);
+                let num = crate::invariant_route::reversible::odd_to_invariants(g.numer(), v);
                 let den = g.denom();
                 back(num.map_coeffs(|c| Rat::new(c.clone(), den.clone()).expect("den > 0")))
             })
@@ -157,7 +157,7 @@ fn frequency_difference<S: Scalar>(omega1: &S, omega2: &S) -> Result<S, Error> {
 }
 
 /// [`normalize`] for any Hamiltonian in the invariants: brackets by
-/// [`crate::invariants::bracket`], the homological equation by [`crate::homological::solve`].
+/// [`crate::invariant_route::invariants::bracket`], the homological equation by [`crate::invariant_route::homological::solve`].
 pub fn normalize_general<S: Scalar>(
     h: &MPoly<S>,
     n: u32,

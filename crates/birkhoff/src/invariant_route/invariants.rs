@@ -105,7 +105,7 @@ pub fn bracket_matrix<R: Ring>() -> Vec<Vec<MPoly<R>>> {
 
 /// w1, w2, v3, v4 as polynomials in (Q1, P1, Q2, P2).
 pub fn qp_images<R: Field>() -> Vec<MPoly<R>> {
-    let v = crate::linear::qp_vars();
+    let v = crate::invariant_route::linear::qp_vars();
     let x = |i| MPoly::<R>::var(&v, i);
     let half = R::from_i64(2).inv().expect("2 is invertible");
     vec![

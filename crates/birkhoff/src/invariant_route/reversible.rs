@@ -2,7 +2,7 @@
 //!
 //! eq. (HamToBeNormaled) contains `tau = q.u` only squared, and `tau` becomes `-4FG v3` in the
 //! invariants, so H is even in v3. The map `v3 -> -v3` reverses the bracket of eq. (33) (every
-//! bracket in [`crate::invariants`] changes sign), so it is a reversor: the generating
+//! bracket in [`crate::invariant_route::invariants`] changes sign), so it is a reversor: the generating
 //! functions are odd and every transformed Hamiltonian is even in v3. Eliminating `v3^2` by the
 //! relation (`v3^2 = 4 w1 w2 - v4^2`, instead of eliminating `v4^2`),
 //! - a Hamiltonian part is a polynomial `T(w1, w2, v4)` (no v3 at all), and
@@ -11,7 +11,7 @@
 //! With `R = 4 w1 w2 - v4^2`, `S = d/dw1 + d/dw2` and `T_4 = dT/dv4`, eq. (33) gives
 //! `{G, T} = alpha S_T - beta T_4`, `alpha = R g_4 - v4 g = L G`, `beta = R S_g + 2 (w1 + w2) g`.
 //! `alpha` and `beta` depend on G alone and are formed once per step, so a bracket is two
-//! products of polynomials in three invariants, where [`crate::invariants::bracket`] forms six
+//! products of polynomials in three invariants, where [`crate::invariant_route::invariants::bracket`] forms six
 //! products in four and then reduces. `alpha` is even free: it is `(N_k - H_k)/Omega`.
 //!
 //! The homological equation becomes, with `g = sum_c g_c(w1, w2) v4^c` and
@@ -20,7 +20,7 @@
 //!
 //! Polynomials here have the variables (w1, w2, v4, parameters...): [`W1`], [`W2`], [`V4`].
 
-use crate::scalar::Scalar;
+use crate::invariant_route::scalar::Scalar;
 use kamnf_poly::{MPoly, Rat, Ring, Vars};
 use std::sync::Arc;
 
@@ -36,7 +36,7 @@ pub fn even_vars(v: &Vars) -> Arc<Vars> {
         .names()
         .iter()
         .enumerate()
-        .filter(|(i, _)| *i != crate::invariants::V3)
+        .filter(|(i, _)| *i != crate::invariant_route::invariants::V3)
         .map(|(_, n)| n)
         .collect();
     Vars::new(&names).expect("a subset of valid names")
@@ -57,7 +57,7 @@ fn relation_powers<R: Ring>(v: &Arc<Vars>, m: usize) -> Vec<MPoly<R>> {
 /// A polynomial in the invariants (w1, w2, v3, v4, ...) that is even in v3, in the even
 /// representation; `None` when some power of v3 is odd.
 pub fn to_even<R: Ring>(h: &MPoly<R>) -> Option<MPoly<R>> {
-    use crate::invariants::V3;
+    use crate::invariant_route::invariants::V3;
     let ev = even_vars(h.vars());
     let maxm = h.degree_in(V3).unwrap_or(0) as usize / 2;
     let pows = relation_powers::<R>(&ev, maxm);
@@ -81,16 +81,18 @@ pub fn to_even<R: Ring>(h: &MPoly<R>) -> Option<MPoly<R>> {
 }
 
 /// `v3 g` for `g` in the even representation, as a polynomial in the invariants `v`
-/// (w1, w2, v3, v4, ...) reduced as in [`crate::invariants::reduce`] (v4 to at most the first
+/// (w1, w2, v3, v4, ...) reduced as in [`crate::invariant_route::invariants::reduce`] (v4 to at most the first
 /// power).
 pub fn odd_to_invariants<R: Ring>(g: &MPoly<R>, v: &Arc<Vars>) -> MPoly<R> {
-    use crate::invariants::V3;
+    use crate::invariant_route::invariants::V3;
     let mut terms = Vec::with_capacity(g.len());
     for (mut e, c) in g.terms() {
         e.insert(V3, 1);
         terms.push((e, c.clone()));
     }
-    crate::invariants::reduce(&MPoly::from_terms(v, terms).expect("same ring plus v3"))
+    crate::invariant_route::invariants::reduce(
+        &MPoly::from_terms(v, terms).expect("same ring plus v3"),
+    )
 }
 
 /// What the normalisation needs of a polynomial in the even representation; implemented by
@@ -302,7 +304,7 @@ pub fn normalize<P: EvenPoly>(parts: &[P], div_omega: impl Fn(&P) -> P) -> (Vec<
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::invariants::{self, bracket, reduce, vars};
+    use crate::invariant_route::invariants::{self, bracket, reduce, vars};
 
     fn x(i: usize) -> MPoly<Rat> {
         MPoly::var(&vars(), i)
@@ -333,9 +335,9 @@ mod tests {
 
     #[test]
     fn lie_series_agrees_with_the_general_one_generators_included() {
-        use crate::lie_series::{normalize, normalize_general};
-        use crate::normal_form::hamiltonian_invariants;
-        use crate::scalar::Params;
+        use crate::invariant_route::lie_series::{normalize, normalize_general};
+        use crate::invariant_route::route::hamiltonian_invariants;
+        use crate::invariant_route::scalar::Params;
         let r = |s: &str| s.parse::<Rat>().unwrap();
         for (f1, f2, mu, n) in [
             ("3", "1", "1/2", 6),
@@ -358,7 +360,7 @@ mod tests {
         let b = normalize_general(&h, 4, &p.omega1(), &p.omega2()).unwrap();
         assert_eq!(a.h, b.h);
         assert_eq!(a.g, b.g);
-        let he = crate::consolidate::even_hamiltonian(7);
+        let he = crate::invariant_route::consolidate::even_hamiltonian(7);
         let parts: Vec<MPoly<Rat>> = (0..=7)
             .map(|d| he.weighted_part(&[1, 1, 1, 0, 0], d))
             .collect();
@@ -374,8 +376,8 @@ mod tests {
     #[test]
     fn consolidated_hamiltonian_is_the_even_form_of_the_invariant_one() {
         let n = 6;
-        let a = crate::consolidate::even_hamiltonian(n);
-        let b = to_even(&crate::consolidate::scaled_hamiltonian(n)).unwrap();
+        let a = crate::invariant_route::consolidate::even_hamiltonian(n);
+        let b = to_even(&crate::invariant_route::consolidate::scaled_hamiltonian(n)).unwrap();
         assert_eq!(a, b);
     }
 
@@ -393,7 +395,7 @@ mod tests {
         assert_eq!(n.degree_in(V4).unwrap_or(0), 0);
         // the same N as the general solver in the v4-reduced representation
         let ri = reduce(&r.embed(&vars()).unwrap());
-        let (_, n2) = crate::homological::solve(&ri, |q| q);
+        let (_, n2) = crate::invariant_route::homological::solve(&ri, |q| q);
         assert_eq!(n.embed(&vars()).unwrap(), n2);
     }
 }

@@ -13,17 +13,18 @@
 //!
 //! What is left is a normal form over Q of a polynomial in (w1, w2, v3, v4, F, m) whose only
 //! division is by the integer 4. It is even in v3, so it is built directly in the even
-//! representation of [`crate::reversible`] (w1, w2, v4, F, m; [`even_hamiltonian`]; a test
+//! representation of [`crate::invariant_route::reversible`] (w1, w2, v4, F, m; [`even_hamiltonian`]; a test
 //! checks it against [`scaled_hamiltonian`]), normalised there over integer polynomials with
 //! a common denominator ([`ZPart`]), and converted to [`Param`] coefficients in (f1, f2, mu)
 //! once, at the end ([`to_param`]). Tests compare it with the direct computation over
-//! [`Param`] ([`crate::normal_form::symbolic`]).
+//! [`Param`] ([`crate::invariant_route::route::symbolic`]).
 
-use crate::invariants::{reduce, V3, V4, W1, W2};
-use crate::lie_series::w_weights;
-use crate::normal_form::{w_vars, NormalForm, MAX_ORDER};
-use crate::reversible::EvenPoly;
-use crate::scalar::Params;
+use crate::invariant_route::invariants::{reduce, V3, V4, W1, W2};
+use crate::invariant_route::lie_series::w_weights;
+use crate::invariant_route::reversible::EvenPoly;
+use crate::invariant_route::route::{w_vars, MAX_ORDER};
+use crate::invariant_route::scalar::Params;
+use crate::normal_form::{Generators, NormalForm};
 use crate::zpart::ZPart;
 use kamnf_poly::{Error, Int, MPoly, Param, ParamSpace, Rat, Ring, Series, Vars};
 
@@ -69,7 +70,7 @@ pub fn scaled_hamiltonian(n: u32) -> MPoly<Rat> {
     let sigma = (x(W1) + x(W2) - x(V4)).scale(&Rat::from(2));
     let tau = (x(V3) * f.clone()).scale(&Rat::from(-4));
     let lambda = ((x(W2) - x(W1)) * f.clone()).scale(&Rat::from(4));
-    let (fs, gs) = crate::hamiltonian::series::<Rat>(n as usize);
+    let (fs, gs) = crate::invariant_route::hamiltonian::series::<Rat>(n as usize);
     let ff = substitute(&fs, &rho, n);
     let kinetic = cut(sigma - cut(&ff * &lambda).scale(&Rat::from(2))
         + cut(cut(&ff * &ff) * rho.clone())
@@ -89,18 +90,24 @@ pub fn even_vars() -> Arc<Vars> {
 const EF: usize = 3;
 const EM: usize = 4;
 
-/// [`scaled_hamiltonian`] in the even representation of [`crate::reversible`], built
+/// [`scaled_hamiltonian`] in the even representation of [`crate::invariant_route::reversible`], built
 /// directly: with `s = w1 + w2 + v4` and `rho = 8 F^2 s`,
 /// `H/F = (w1 + w2 - v4) - lambda f(rho) + rho f(rho)^2 / 2 - 8 F^2 (4 w1 w2 - v4^2)
 /// - (F^2 - 1) s + m g(rho)`, `lambda = 4F (w2 - w1)`, f and g the series of
-/// [`crate::hamiltonian`].
+/// [`crate::invariant_route::hamiltonian`].
 pub fn even_hamiltonian(n: u32) -> MPoly<Rat> {
     let v = even_vars();
     let x = |i| MPoly::<Rat>::var(&v, i);
-    let (fs, gs) = crate::hamiltonian::series::<Rat>(n as usize);
+    let (fs, gs) = crate::invariant_route::hamiltonian::series::<Rat>(n as usize);
     let f2t = fs.mul(&fs).mul(&Series::var(n as usize + 1));
     let g = gs.coeffs();
-    let (w1, w2, v4, f, m) = (x(W1), x(W2), x(crate::reversible::V4), x(EF), x(EM));
+    let (w1, w2, v4, f, m) = (
+        x(W1),
+        x(W2),
+        x(crate::invariant_route::reversible::V4),
+        x(EF),
+        x(EM),
+    );
     let s = &w1 + &w2 + v4.clone();
     let lambda = (&w2 - &w1).mul(&f).scale(&Rat::from(4));
     let f2 = &f * &f;
@@ -150,17 +157,17 @@ fn consolidated(n: u32, with_generators: bool) -> Result<NormalForm<Param>, Erro
     let parts: Vec<MPoly<Rat>> = (0..=n).map(|d| h.weighted_part(&w, d as u64)).collect();
     // (omega1 - omega2)/F = 4 G^2 = 4
     let parts: Vec<ZPart> = parts.iter().map(ZPart::from_rat).collect();
-    let (h, g) = crate::reversible::normalize(&parts, |p| p.scale_frac(1, 4));
+    let (h, g) = crate::invariant_route::reversible::normalize(&parts, |p| p.scale_frac(1, 4));
     let p = Params::symbolic();
     Ok(NormalForm {
         order: n,
-        omega1: p.omega1(),
-        omega2: p.omega2(),
+        omega: vec![p.omega1(), p.omega2().neg()],
+        actions: w_vars(),
         h: to_param(&h)?,
         generators: if with_generators {
-            generators_to_param(&g)?
+            Generators::Invariants(generators_to_param(&g)?)
         } else {
-            Vec::new()
+            Generators::None
         },
     })
 }
@@ -173,7 +180,12 @@ fn consolidated(n: u32, with_generators: bool) -> Result<NormalForm<Param>, Erro
 fn generators_to_param(g: &[ZPart]) -> Result<Vec<MPoly<Param>>, Error> {
     let odd: Vec<ZPart> = g
         .iter()
-        .map(|gk| ZPart::from_rat(&crate::reversible::odd_to_invariants(&gk.to_rat(), &vars())))
+        .map(|gk| {
+            ZPart::from_rat(&crate::invariant_route::reversible::odd_to_invariants(
+                &gk.to_rat(),
+                &vars(),
+            ))
+        })
         .collect();
     to_param_with(
         &odd,
@@ -181,7 +193,7 @@ fn generators_to_param(g: &[ZPart]) -> Result<Vec<MPoly<Param>>, Error> {
         F,
         M,
         |k, i, j| (i - j, 2 * k - 2 - i),
-        &crate::invariants::vars(),
+        &crate::invariant_route::invariants::vars(),
     )
 }
 

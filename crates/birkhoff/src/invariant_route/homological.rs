@@ -9,14 +9,16 @@
 //! `m g_{m-1} - 4 (m+1) w1 w2 g_{m+1} = r_m`; what is left at `v3^0`, `N = r_0 + 4 w1 w2 g_1`,
 //! is the part of `R` in the kernel of `L`: the normal form, a function of w1, w2 alone.
 
-use crate::invariants::{V3, V4, W1, W2};
+use crate::invariant_route::invariants::{V3, V4, W1, W2};
 use kamnf_poly::{MPoly, Rat, Ring};
 
 /// The operator `L = -v4 d/dv3 + v3 d/dv4`, reduced (used to check solutions).
 pub fn rotation<R: Ring>(p: &MPoly<R>) -> MPoly<R> {
     let v = p.vars().clone();
     let x = |i| MPoly::<R>::var(&v, i);
-    crate::invariants::reduce(&(x(V3) * p.derivative(V4) - x(V4) * p.derivative(V3)))
+    crate::invariant_route::invariants::reduce(
+        &(x(V3) * p.derivative(V4) - x(V4) * p.derivative(V3)),
+    )
 }
 
 /// Solves `L G = R - N` for a reduced `R`; returns `(G, N)` with `N` a polynomial in w1, w2
@@ -72,7 +74,7 @@ pub fn solve<R: Ring>(r: &MPoly<R>, from_rat: impl Fn(Rat) -> R) -> (MPoly<R>, M
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::invariants::{reduce, vars};
+    use crate::invariant_route::invariants::{reduce, vars};
 
     #[test]
     fn solution_satisfies_the_equation() {
