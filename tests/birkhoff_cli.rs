@@ -69,9 +69,9 @@ fn json_has_the_documented_keys() {
     let g: Vec<&String> = v["generators"].as_object().unwrap().keys().collect();
     assert_eq!(g, ["3", "4", "5", "6", "7", "8"]);
     assert_eq!(v["certificate"]["verified"], true);
-    assert_eq!(v["verdict"]["stable"], true);
+    assert_eq!(v["verdict"]["status"], "stable");
     assert_eq!(v["verdict"]["theorem"], "arnold");
-    assert_eq!(v["verdict"]["established"], true);
+    assert!(v["verdict"].get("stable").is_none() && v["verdict"].get("established").is_none());
     assert!(v["hamiltonian"].as_str().unwrap().contains("q1^4"));
 }
 
@@ -122,7 +122,7 @@ fn definite_and_undecided_verdicts_exit_0() {
         "--format",
         "json",
     ]);
-    assert_eq!(v["verdict"]["stable"], false);
+    assert_eq!(v["verdict"]["status"], "undecided");
     assert!(v["verdict"]["theorem"].is_null());
 }
 

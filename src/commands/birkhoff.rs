@@ -12,7 +12,7 @@ use kamnf_birkhoff::user_hamiltonian::{
 use kamnf_birkhoff::NormalForm;
 use kamnf_poly::{MPoly, Rat, Show, Style};
 use kamnf_twist::determinants::{determinants, Determinant};
-use kamnf_twist::verdict::{verdict, Verdict};
+use kamnf_twist::verdict::{verdict, Status, Verdict};
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 
@@ -65,8 +65,8 @@ JSON keys: \"hamiltonian\" (H through degree 2N, CAS form), \"order\", \"omega1\
 lists of {\"I1\", \"I2\", \"coeff\"}}, \"D\" {\"4\", \"6\", ...}, \"generators\" {\"3\", \"4\", ...: the
 generating functions in (q1, p1, q2, p2), exp(ad G) = sum ad_G^j/j!, {F, G} = sum
 dF/dp_j dG/dq_j - dF/dq_j dG/dp_j}, \"certificate\" {\"verified\", \"statement\"} and \"verdict\"
-{\"stable\", \"theorem\" (\"dirichlet\", \"arnold\", \"arnold-moser\" or null), \"established\",
-\"statement\"}. Every coefficient is an exact string (\"-3/5\"); \"generators\" is empty if
+{\"status\" (\"stable\", \"undecided\" or \"uncertified\"), \"theorem\" (\"dirichlet\", \"arnold\",
+\"arnold-moser\" or null), \"statement\"}. Every coefficient is an exact string (\"-3/5\"); \"generators\" is empty if
 the certificate fails.";
 
 /// Everything one run computes.
@@ -117,7 +117,7 @@ impl Run {
     fn verdict_mark(&self) -> &'static str {
         if !self.established() {
             "✗"
-        } else if self.verdict.stable {
+        } else if self.verdict.status == Status::Stable {
             "✓"
         } else {
             "?"
@@ -284,9 +284,10 @@ struct CertificateOut {
 
 #[derive(Serialize)]
 struct VerdictOut {
-    stable: bool,
+    /// "stable", "undecided", or "uncertified" (the verdict rests on a normal form whose
+    /// certificate failed): one field, so that no consumer reads "not stable" as "unstable".
+    status: &'static str,
     theorem: Option<&'static str>,
-    established: bool,
     statement: String,
 }
 
@@ -338,9 +339,12 @@ fn json_value(r: &Run) -> serde_json::Value {
             statement: r.certificate_line(),
         },
         verdict: VerdictOut {
-            stable: r.verdict.stable && r.established(),
+            status: match (r.established(), r.verdict.status) {
+                (false, _) => "uncertified",
+                (true, Status::Stable) => "stable",
+                (true, Status::Undecided) => "undecided",
+            },
             theorem: r.verdict.theorem.map(|t| t.id()),
-            established: r.established(),
             statement: r.verdict_line(),
         },
     };

@@ -70,12 +70,21 @@ impl Theorem {
     }
 }
 
+/// What a verdict concludes. None of these theorems proves instability, so there is no
+/// "unstable" here; a verdict that rests on an uncertified normal form is the caller's third
+/// state (see `kamnf birkhoff`'s JSON `"status"`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Status {
+    /// Lyapunov stable.
+    Stable,
+    /// Undecided at this order.
+    Undecided,
+}
+
 /// The verdict on the equilibrium 0.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Verdict {
-    /// `true`: Lyapunov stable; `false`: undecided at this order (never "unstable": none of
-    /// these theorems proves instability).
-    pub stable: bool,
+    pub status: Status,
     pub theorem: Option<Theorem>,
     /// Whether the verdict rests on the normal form, hence on its certificate (Arnold: yes;
     /// Dirichlet: no).
@@ -95,7 +104,7 @@ pub fn verdict(nf: &NormalForm<Rat>, dets: &[Determinant<Rat>]) -> Verdict {
             "maximum"
         };
         return Verdict {
-            stable: true,
+            status: Status::Stable,
             theorem: Some(Theorem::Dirichlet),
             uses_normal_form: false,
             statement: format!(
@@ -117,7 +126,7 @@ pub fn verdict(nf: &NormalForm<Rat>, dets: &[Determinant<Rat>]) -> Verdict {
             )
         };
         return Verdict {
-            stable: false,
+            status: Status::Undecided,
             theorem: None,
             uses_normal_form: true,
             statement: format!(
@@ -146,7 +155,7 @@ pub fn verdict(nf: &NormalForm<Rat>, dets: &[Determinant<Rat>]) -> Verdict {
         )
     };
     Verdict {
-        stable: true,
+        status: Status::Stable,
         theorem: Some(theorem),
         uses_normal_form: true,
         statement: format!(
@@ -208,7 +217,9 @@ mod tests {
     fn verdicts_name_their_theorem() {
         let v = verdict(&nf("1", "2", &["I1 + 2*I2", "0"]), &[]);
         assert_eq!(v.theorem, Some(Theorem::Dirichlet));
-        assert!(v.stable && !v.uses_normal_form && v.statement.contains("minimum"));
+        assert!(
+            v.status == Status::Stable && !v.uses_normal_form && v.statement.contains("minimum")
+        );
         let v = verdict(&nf("-1", "-2", &["-I1 - 2*I2"]), &[]);
         assert!(v.statement.contains("maximum"));
         let n = nf("1", "-1", &["I1 - I2", "I1*I2 - I1^2", "I1^3"]);
@@ -226,7 +237,7 @@ mod tests {
         assert!(v.statement.ends_with("D4 = 4 != 0"), "{}", v.statement);
         let n = nf("1", "-2", &["I1 - 2*I2", "(I1 - 2*I2)*I1", "0"]);
         let v = verdict(&n, &twist_determinants(&n));
-        assert!(!v.stable && v.theorem.is_none());
+        assert!(v.status == Status::Undecided && v.theorem.is_none());
         assert!(v.statement.starts_with("undecided to order 6"));
         assert!(v.statement.contains("D4 = D6 = 0"));
     }

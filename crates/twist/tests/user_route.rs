@@ -13,7 +13,7 @@ use kamnf_birkhoff::NormalForm;
 use kamnf_poly::parse::parse_mpoly;
 use kamnf_poly::{Gauss, MPoly, Rat};
 use kamnf_twist::determinants::{determinants, Determinant};
-use kamnf_twist::verdict::{verdict, Theorem};
+use kamnf_twist::verdict::{verdict, Status, Theorem};
 
 fn r(s: &str) -> Rat {
     s.parse().unwrap()
@@ -73,7 +73,7 @@ fn quartic_oscillator_h4_is_the_average_of_q1_to_the_fourth() {
     assert_eq!(d[1].d, r("-459/500"));
     let v = verdict(&nf, &d);
     assert_eq!(v.theorem, Some(Theorem::Arnold));
-    assert!(v.stable && v.uses_normal_form);
+    assert!(v.status == Status::Stable && v.uses_normal_form);
     // decimals are read exactly: the same Hamiltonian
     let (_, nf2) = run("0.5*(q1^2+p1^2) - 0.3*(q2^2+p2^2) + q1^4", 3);
     assert_eq!(nf2.h, nf.h);
@@ -109,7 +109,7 @@ fn henon_heiles_is_refused_at_its_1_1_resonance() {
     let (_, nf) = run("(q1^2+p1^2+q2^2+p2^2)/2 + q1^2*q2 - q2^3/3", 1);
     let v = verdict(&nf, &twist_determinants(&nf));
     assert_eq!(v.theorem, Some(Theorem::Dirichlet));
-    assert!(v.stable && !v.uses_normal_form);
+    assert!(v.status == Status::Stable && !v.uses_normal_form);
 }
 
 #[test]
@@ -149,10 +149,10 @@ fn higher_order_twist_and_undecided_verdicts() {
     assert_eq!((d[0].d.clone(), d[1].d.clone()), (r("0"), r("1")));
     let v = verdict(&nf, &d);
     assert_eq!(v.theorem, Some(Theorem::ArnoldMoser));
-    assert!(v.stable);
+    assert_eq!(v.status, Status::Stable);
     let (_, nf) = run(&in_qp("I1 - I2 + (I1 - I2)^2"), 2);
     let v = verdict(&nf, &twist_determinants(&nf));
-    assert!(!v.stable && v.theorem.is_none());
+    assert!(v.status == Status::Undecided && v.theorem.is_none());
     assert!(
         v.statement.starts_with("undecided to order 4"),
         "{}",
