@@ -3,7 +3,7 @@
 
 use crate::output::{json, latex_document, tex_breakable, tex_text, Format};
 use crate::Outcome;
-use kamnf_birkhoff::paper::{normal_form_errata, Erratum};
+use kamnf_paper::errata::{collect, Erratum};
 
 #[derive(clap::Args, Clone, Debug, Default)]
 #[command(after_help = "Examples:\n  kamnf errata\n  kamnf errata --format json")]
@@ -13,18 +13,8 @@ pub struct Args {
     pub format: Format,
 }
 
-/// All errata, in the paper's order: the normal form (steps 2-3; step 4 has none), then
-/// eq. (nfpers) and Table nf-ok-table, then the Kirchhoff model.
-pub fn collect() -> Result<Vec<Erratum>, String> {
-    let nf = kamnf_birkhoff::consolidate::symbolic_fast(4).map_err(|e| e.to_string())?;
-    let mut list = normal_form_errata(&nf).map_err(|e| e.to_string())?;
-    list.extend(kamnf_periodcheck::paper::disagreements()?);
-    list.extend(kamnf_kirchhoff::paper::disagreements());
-    Ok(list)
-}
-
 pub fn run(a: &Args) -> Result<Outcome, String> {
-    let list = collect()?;
+    let list = collect().map_err(|e| e.to_string())?;
     let text = match a.format {
         Format::Json => json(&list),
         Format::Text => text(&list),

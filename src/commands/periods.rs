@@ -191,7 +191,8 @@ struct Json {
 
 const CONVENTION: &str = "q = eps*q0, u = eps*p0 in eq. (HamToBeNormaled); T = period of the SO(2)-reduced motion (first return of the invariants w1..w4); T^nf_2i = 2*pi*m/|dH^nf_2i/dw1 + dH^nf_2i/dw2| at the same energy H-H(0) and momentum J = -w1+w2, m = 4(f1-f2)(f1+f2); r_2i = ln|d(eps')/d(eps)|/ln(eps'/eps) with eps' the next eps (log2 of the ratio when eps doubles), d = T^nf_2i - T";
 
-pub fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
+/// The JSON document of `--format json`, typed (the report embeds it as it is).
+pub fn json_doc<R: Real>(a: &Args, t: &Table<R>) -> impl Serialize {
     let params: BTreeMap<&'static str, String> = [
         ("f1", a.f1.clone()),
         ("f2", a.f2.clone()),
@@ -201,37 +202,41 @@ pub fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
     ]
     .into_iter()
     .collect();
+    Json {
+        t0: full(t.t0),
+        precision: R::NAME,
+        parameters: params,
+        convention: CONVENTION,
+        rows: t
+            .rows
+            .iter()
+            .map(|r| JsonRow {
+                eps: full(r.eps),
+                t_over_t0: full(r.t / t.t0),
+                tnf_over_t0: ByOrder(
+                    t.orders
+                        .iter()
+                        .zip(&r.tnf)
+                        .map(|(o, v)| (*o, full(*v / t.t0)))
+                        .collect(),
+                ),
+                r: ByOrder(
+                    t.orders
+                        .iter()
+                        .zip(&r.r)
+                        .map(|(o, v)| (*o, v.map(|x| format!("{x:.6}"))))
+                        .collect(),
+                ),
+                energy: to_sci(r.energy, R::DIGITS),
+                momentum: to_sci(r.momentum, R::DIGITS),
+            })
+            .collect(),
+    }
+}
+
+pub fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
     Ok(match a.format {
-        Format::Json => json(&Json {
-            t0: full(t.t0),
-            precision: R::NAME,
-            parameters: params,
-            convention: CONVENTION,
-            rows: t
-                .rows
-                .iter()
-                .map(|r| JsonRow {
-                    eps: full(r.eps),
-                    t_over_t0: full(r.t / t.t0),
-                    tnf_over_t0: ByOrder(
-                        t.orders
-                            .iter()
-                            .zip(&r.tnf)
-                            .map(|(o, v)| (*o, full(*v / t.t0)))
-                            .collect(),
-                    ),
-                    r: ByOrder(
-                        t.orders
-                            .iter()
-                            .zip(&r.r)
-                            .map(|(o, v)| (*o, v.map(|x| format!("{x:.6}"))))
-                            .collect(),
-                    ),
-                    energy: to_sci(r.energy, R::DIGITS),
-                    momentum: to_sci(r.momentum, R::DIGITS),
-                })
-                .collect(),
-        }),
+        Format::Json => json(&json_doc(a, t)),
         Format::Text => {
             let mut s = format!(
                 "Periods of the SO(2)-reduced motion of eq. (HamToBeNormaled) against the normal forms H^nf_2i of eq. (nfs)\n\

@@ -4,7 +4,8 @@
 //!
 //! * [`body`]: the unreduced model in body variables, eq. (HamUWV) and eq. (Kirchhoff), and the
 //!   chart to the reduced coordinates: the second route to eq. (HamRed);
-//! * [`paper`]: where the printed Section "Application to the Kirchhoff model" disagrees;
+//! * [`paper`]: the identities of the proof of Prop. prop:SO2Rred, evaluated (kamnf-paper
+//!   compares them with the print);
 //! * [`params`]: the physical parameters, eq. (param), and F_p, F_q, F_l of eq. (Fdef);
 //! * [`spectrum`]: the eigenvalues of eq. (redevals), C1, C2 and the critical P_e;
 //! * [`classify`]: Theorem th:KirStabCond and Theorem Th:KAMUWV (twist at the vehicle);

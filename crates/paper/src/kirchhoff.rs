@@ -1,62 +1,17 @@
-//! Where the printed Section "Application to the Kirchhoff model" disagrees with what this
-//! crate computes, each item recomputed when asked (`kamnf errata`).
+//! Where the printed Section "Application to the Kirchhoff model" disagrees with what
+//! crates/kirchhoff computes, each item recomputed when asked (`kamnf errata`).
 //!
 //! The timing of the gap runs of Section "Numerics" is not here: it needs runs of minutes
 //! (`kamnf simulate --full`); crates/kirchhoff/README.md reports it.
 
-use crate::body;
-use crate::hamiltonian::{Kirchhoff, State};
-use crate::params::Vehicle;
-use kamnf_birkhoff::paper::Erratum;
-
-/// A tilted momentum and a point of the chart, away from every special position.
-const NU: [f64; 3] = [0.3, -0.2, 1.5];
-const POINT: State = [0.3, -0.2, 0.5, 0.4];
+use crate::errata::Erratum;
+use kamnf_kirchhoff::paper::gamma_minus_residuals;
 
 fn show(x: f64) -> String {
     if x.abs() < 1e-12 {
         "0 (|.| < 1e-12)".to_string()
     } else {
         format!("{x:.4e}")
-    }
-}
-
-/// The residuals of the proof's two identities with Gamma and with Gamma^-, and the spread of
-/// eq. (HamUWV) - eq. (HamRed) over three chart points.
-#[derive(Clone, Copy, Debug)]
-pub struct Residuals {
-    pub cross_gamma: f64,
-    pub cross_minus: f64,
-    pub p3_gamma: f64,
-    pub p3_minus: f64,
-    pub spread: f64,
-}
-
-/// See [`gamma_minus`].
-pub fn gamma_minus_residuals() -> Residuals {
-    let m = Kirchhoff::new(Vehicle::numparams(), NU, 6.0);
-    let v = m.vehicle;
-    let b = body::chart(&m, POINT);
-    let [q1, q2, _, _] = POINT;
-    let [n1, n2, n3] = NU;
-    let g3 = Kirchhoff::gamma3(q1, q2);
-    let (pt1, pt2) = m.shifted_momenta(POINT);
-    let (with_gamma, with_minus) = (n1 * q1 + n2 * q2 + n3 * g3, n1 * q1 + n2 * q2 - n3 * g3);
-    let cross = b.pi[0] * b.p[1] - b.pi[1] * b.p[0];
-    let rhs = |ng: f64| (q1 * pt2 - q2 * pt1) * ng + n2 * pt1 - n1 * pt2;
-    let p3 = b.p[2] * b.p[2];
-    let offsets: Vec<f64> = [POINT, [-0.1, 0.4, -1.0, 0.7], [0.05, 0.02, 0.2, -0.3]]
-        .iter()
-        .map(|&x| body::hamiltonian(&v, &body::chart(&m, x)) - m.hamiltonian(x))
-        .collect();
-    let spread = offsets.iter().fold(f64::MIN, |a, &x| a.max(x))
-        - offsets.iter().fold(f64::MAX, |a, &x| a.min(x));
-    Residuals {
-        cross_gamma: cross - rhs(with_gamma),
-        cross_minus: cross - rhs(with_minus),
-        p3_gamma: p3 - with_gamma * with_gamma,
-        p3_minus: p3 - with_minus * with_minus,
-        spread,
     }
 }
 
@@ -94,7 +49,7 @@ pub fn gamma_minus() -> Erratum {
 }
 
 /// Every disagreement of this part of the paper.
-pub fn disagreements() -> Vec<Erratum> {
+pub fn errata() -> Vec<Erratum> {
     vec![gamma_minus()]
 }
 
@@ -103,17 +58,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_proofs_identities_hold_with_gamma_minus_only() {
-        let r = gamma_minus_residuals();
-        assert!(
-            r.cross_minus.abs() < 1e-12 && r.p3_minus.abs() < 1e-12,
-            "{r:?}"
-        );
-        assert!(r.spread < 1e-12, "{r:?}");
-        assert!(
-            r.cross_gamma.abs() > 1e-2 && r.p3_gamma.abs() > 1e-2,
-            "{r:?}"
-        );
-        assert_eq!(gamma_minus().computed.matches("< 1e-12").count(), 3);
+    fn gamma_minus_erratum_quotes_three_vanishing_residuals() {
+        let e = gamma_minus();
+        assert_eq!(e.computed.matches("< 1e-12").count(), 3, "{}", e.computed);
+        assert_eq!(e.kind, "label");
+        assert_eq!(errata(), vec![e]);
     }
 }

@@ -9,27 +9,15 @@
 //! the w's cannot be meant: the paper defines A32, which is A31 with f1 and f2 exchanged, and
 //! H6 has no other place for it.
 
-use crate::linear::linearisation;
-use crate::normal_form::{second_route, w_vars, NormalForm};
-use crate::scalar::Params;
+use crate::errata::Erratum;
+use crate::Error;
+use kamnf_birkhoff::linear::linearisation;
+use kamnf_birkhoff::normal_form::{second_route, w_vars, NormalForm};
+use kamnf_birkhoff::paper::twist_determinant;
+use kamnf_birkhoff::Params;
 use kamnf_poly::parse::parse_param;
-use kamnf_poly::{Error, MPoly, Param, ParamSpace, Rat, Ring, Show, Style};
-use serde::Serialize;
+use kamnf_poly::{MPoly, Param, ParamSpace, Rat, Ring, Show, Style};
 use std::sync::Arc;
-
-/// One disagreement between the printed paper and kamnf.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Erratum {
-    /// Where: an equation label or a printed name.
-    pub item: String,
-    /// What the paper prints (transcribed).
-    pub printed: String,
-    /// What kamnf computes.
-    pub computed: String,
-    /// swap, sign, label, exponent, digit, formula, ...
-    pub kind: String,
-    pub explanation: String,
-}
 
 /// The coefficient polynomials A_ij as printed in step 3 of the proof of Th:KAMUWV.
 pub const PRINTED_A: &[(&str, &str)] = &[
@@ -56,27 +44,9 @@ pub const PRINTED_A: &[(&str, &str)] = &[
     ),
 ];
 
-/// D4, D6, D8 as printed in step 4 of the proof of Th:KAMUWV (index k: D_{2k}).
-pub const PRINTED_D: &[(usize, &str)] = &[
-    (2, "128*(f1-f2)^2*(f1+f2)^5*(-(f1+f2)*(f1^2+4*f1*f2+f2^2)*mu+(f1^2+10*f1*f2+f2^2)*f1*f2)"),
-    (
-        3,
-        "-2048*(f1+f2)^9*((2*f1^2+13*f1*f2+2*f2^2)*(f1+f2)^2*mu^2-(f1+f2)*(11*f1^2+46*f1*f2+11*f2^2)*mu*f1*f2\
-         +(9*f1^2+50*f1*f2+9*f2^2)*f1^2*f2^2)*(f1-f2)",
-    ),
-    (
-        4,
-        "16384*(f1+f2)^11*(-2*(8*f1^4+91*f1^3*f2+177*f1^2*f2^2+91*f1*f2^3+8*f2^4)*(f1+f2)^3*mu^3\
-         +(2*f1^6+150*f1^5*f2+1113*f1^4*f2^2+1970*f1^3*f2^3+1113*f1^2*f2^4+150*f1*f2^5+2*f2^6)*(f1+f2)^2*mu^2\
-         -(f1+f2)*(4*f1^6+345*f1^5*f2+2226*f1^4*f2^2+3850*f1^3*f2^3+2226*f1^2*f2^4+345*f1*f2^5+4*f2^6)*mu*f1*f2\
-         +(2*f1^6+211*f1^5*f2+1466*f1^4*f2^2+2642*f1^3*f2^3+1466*f1^2*f2^4+211*f1*f2^5+2*f2^6)*f1^2*f2^2)",
-    ),
-];
-
-/// The twist determinant `D_{2k} = H_{2k}(omega2, omega1)` of the Arnold stability theorem.
-pub fn twist_determinant(h: &MPoly<Param>, omega1: &Param, omega2: &Param) -> Result<Param, Error> {
-    h.eval(&[omega2.clone(), omega1.clone()])
-}
+/// D4, D6, D8 as printed in step 4 of the proof of Th:KAMUWV (index k: D_{2k}); defined in
+/// the engine only while crates/twist's tests read it there.
+pub use kamnf_birkhoff::paper::PRINTED_D;
 
 /// A printed H_{2k}: prefactor and the fragment before "1<->2", as (name of A, multiplier,
 /// exponent of w1, exponent of w2), exactly as printed.
@@ -160,7 +130,7 @@ fn lookup(
     decisions: &mut Vec<(String, String, String)>,
 ) -> Result<Param, Error> {
     if let Some((_, s)) = PRINTED_A.iter().find(|(n, _)| *n == name) {
-        return parse_param(space, s);
+        return Ok(parse_param(space, s)?);
     }
     // The only undefined name is A11 in H4; the printed list has A20 and A21 for H4, and
     // A21 is the one not used elsewhere.
@@ -168,7 +138,7 @@ fn lookup(
     let s = PRINTED_A
         .iter()
         .find(|(n, _)| *n == alt)
-        .ok_or_else(|| Error::Parse(format!("{name} is not printed")))?
+        .ok_or_else(|| kamnf_poly::Error::Parse(format!("{name} is not printed")))?
         .1;
     decisions.push((
         name.into(),
@@ -178,7 +148,7 @@ fn lookup(
             2 * k
         ),
     ));
-    parse_param(space, s)
+    Ok(parse_param(space, s)?)
 }
 
 /// The printed H_{2k} as a polynomial, with "1<->2" expanded.

@@ -4,10 +4,10 @@
 //! Data of the table: f1 = sqrt(5)/2, f2 = 1, mu = 1/2, q0 = (0.5, 1.0), p0 = (-0.75, 0),
 //! eps = 0.0001 * 2^j, j = 0..4 (in the paper's text below the table).
 
-use crate::dd::DD;
-use crate::float::Real;
-use crate::nf_period::NfNumeric;
-use crate::table::{compute, Config, Table};
+use crate::errata::Erratum;
+use crate::Error;
+use kamnf_periodcheck::table::Table;
+use kamnf_periodcheck::{Real, DD};
 
 /// One printed row: 10^4 eps, T/T0, then (T^nf_{2i}/T0, r_{2i,eps}) for 2i = 4, 6, 8
 /// (r is empty in the last row).
@@ -55,12 +55,6 @@ pub const NF_OK_TABLE: [PrintedRow; 5] = [
     },
 ];
 
-/// A disagreement with the printed paper: the one erratum record of kamnf. Kinds used here:
-/// `last-digit` (off by less than 1.5 units of the last printed place), `value`,
-/// `r-from-printed` (an r not recomputable from the printed T columns), `r` (an r that
-/// differs from the true observed order), `formula`.
-pub use kamnf_birkhoff::paper::Erratum as Disagreement;
-
 fn decimals(s: &str) -> usize {
     s.split_once('.').map(|(_, f)| f.len()).unwrap_or(0)
 }
@@ -70,7 +64,7 @@ fn printed_value(s: &str) -> DD {
 }
 
 /// `printed` against `computed` rounded to the printed number of decimals.
-fn check_value(item: String, printed: &str, computed: DD, what: &str) -> Option<Disagreement> {
+fn check_value(item: String, printed: &str, computed: DD, what: &str) -> Option<Erratum> {
     let d = decimals(printed);
     let rounded = computed.to_fixed(d);
     let want = format!("0{printed}");
@@ -83,7 +77,7 @@ fn check_value(item: String, printed: &str, computed: DD, what: &str) -> Option<
     } else {
         "value"
     };
-    Some(Disagreement {
+    Some(Erratum {
         item,
         printed: printed.to_string(),
         computed: computed.to_fixed(d + 8),
@@ -102,11 +96,14 @@ fn r_of(d_a: DD, d_b: DD) -> f64 {
 }
 
 /// Compares a table computed for the paper's data (orders 4, 6, 8) with the printed one.
-pub fn compare(t: &Table<DD>) -> Result<Vec<Disagreement>, String> {
+/// Kinds of the errata: `last-digit` (off by less than 1.5 units of the last printed place),
+/// `value`, `r-from-printed` (an r not recomputable from the printed T columns), `r` (an r
+/// that differs from the true observed order), `formula`.
+pub fn compare(t: &Table<DD>) -> Result<Vec<Erratum>, Error> {
     if t.rows.len() != NF_OK_TABLE.len() || t.orders != ORDERS {
-        return Err("the comparison needs the paper's eps list and orders 4, 6, 8".into());
+        return Err(Error::NotThePapersTable);
     }
-    let mut out = vec![Disagreement {
+    let mut out = vec![Erratum {
         item: "eq. (nfpers)".into(),
         printed: "T^nf_2i = |dH^nf_2i/dw1 + dH^nf_2i/dw2|".into(),
         computed: "T^nf_2i = 2 pi m / |dH^nf_2i/dw1 + dH^nf_2i/dw2|, m = 4(f1-f2)(f1+f2)".into(),
@@ -122,18 +119,18 @@ pub fn compare(t: &Table<DD>) -> Result<Vec<Disagreement>, String> {
             row.t / t.t0,
             "T(eps)/T0 by integration of eq. (HamToBeNormaled)",
         ));
-        for k in 0..3 {
-            let col = format!("T^nf_{}/T0", ORDERS[k]);
+        for (k, order) in ORDERS.iter().enumerate() {
+            let col = format!("T^nf_{order}/T0");
             out.extend(check_value(
                 lbl(&col),
                 p.tnf[k],
                 row.tnf[k] / t.t0,
-                &format!("the period of H^nf_{} of eq. (nfs)", ORDERS[k]),
+                &format!("the period of H^nf_{order} of eq. (nfs)"),
             ));
         }
         if j + 1 < NF_OK_TABLE.len() {
             let q = &NF_OK_TABLE[j + 1];
-            for k in 0..3 {
+            for (k, order) in ORDERS.iter().enumerate() {
                 let printed_r = p.r[k];
                 let from_printed = r_of(
                     printed_value(p.tnf[k]) - printed_value(p.t),
@@ -141,9 +138,9 @@ pub fn compare(t: &Table<DD>) -> Result<Vec<Disagreement>, String> {
                 );
                 let truth = row.r[k].unwrap_or(f64::NAN);
                 let (fp, tr) = (format!("{from_printed:.1}"), format!("{truth:.1}"));
-                let item = lbl(&format!("r_{},eps", ORDERS[k]));
+                let item = lbl(&format!("r_{order},eps"));
                 if fp != printed_r {
-                    out.push(Disagreement {
+                    out.push(Erratum {
                         item,
                         printed: printed_r.into(),
                         computed: fp,
@@ -153,7 +150,7 @@ pub fn compare(t: &Table<DD>) -> Result<Vec<Disagreement>, String> {
                         ),
                     });
                 } else if tr != printed_r {
-                    out.push(Disagreement {
+                    out.push(Erratum {
                         item,
                         printed: printed_r.into(),
                         computed: tr,
@@ -169,17 +166,8 @@ pub fn compare(t: &Table<DD>) -> Result<Vec<Disagreement>, String> {
     Ok(out)
 }
 
-/// The paper's table recomputed in double-double (normal form through H8 from
-/// `kamnf_birkhoff::symbolic`).
-pub fn recompute() -> Result<Table<DD>, String> {
-    let cfg = Config::<DD>::paper();
-    let nf = kamnf_birkhoff::consolidate::symbolic_fast(4).map_err(|e| e.to_string())?;
-    let num = NfNumeric::from_symbolic(&nf.h, cfg.f1, cfg.f2, cfg.mu)?;
-    compute(&cfg, &num, |_, _| {})
-}
-
 /// Every disagreement between Table nf-ok-table / eq. (nfpers) and the computation, for
 /// `kamnf errata`.
-pub fn disagreements() -> Result<Vec<Disagreement>, String> {
-    compare(&recompute()?)
+pub fn errata() -> Result<Vec<Erratum>, Error> {
+    compare(&kamnf_periodcheck::paper::recompute().map_err(Error::Computation)?)
 }

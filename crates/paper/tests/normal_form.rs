@@ -1,7 +1,7 @@
 //! The printed normal form (proof of Th:KAMUWV, step 3) against the engine.
 
-use kamnf_birkhoff::paper::{normal_form_errata, read_printed, swap_w, PRINTED_H};
 use kamnf_birkhoff::symbolic;
+use kamnf_paper::normal_form::{normal_form_errata, read_printed, swap_w, PRINTED_H};
 
 #[test]
 fn printed_h4_h6_h8_are_the_engines_with_w1_and_w2_exchanged_and_h8_negated() {
@@ -51,7 +51,8 @@ fn errata_list_names_every_disagreement() {
 
 #[test]
 fn printed_d4_d6_d8_are_the_engines() {
-    use kamnf_birkhoff::paper::{twist_determinant, PRINTED_D};
+    use kamnf_birkhoff::paper::twist_determinant;
+    use kamnf_paper::normal_form::PRINTED_D;
     use kamnf_poly::{parse::parse_param, ParamSpace};
     let nf = symbolic(4).unwrap();
     let s = ParamSpace::standard();
