@@ -25,7 +25,6 @@ pub mod complex_birkhoff;
 pub mod invariant_route;
 pub mod lie_certificate;
 pub mod normal_form;
-pub mod paper;
 pub mod user_hamiltonian;
 pub mod zpart;
 

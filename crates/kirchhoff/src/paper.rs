@@ -1,25 +1,14 @@
-//! Where the printed Section "Application to the Kirchhoff model" disagrees with what this
-//! crate computes, each item recomputed when asked (`kamnf errata`).
-//!
-//! The timing of the gap runs of Section "Numerics" is not here: it needs runs of minutes
-//! (`kamnf simulate --full`); crates/kirchhoff/README.md reports it.
+//! The identities of the proof of Prop. prop:SO2Rred evaluated in this crate's model, for
+//! the comparison with the printed statement in `kamnf-paper` (`kamnf_paper::kirchhoff`):
+//! this crate computes, it quotes nothing.
 
 use crate::body;
 use crate::hamiltonian::{Kirchhoff, State};
 use crate::params::Vehicle;
-use kamnf_birkhoff::paper::Erratum;
 
 /// A tilted momentum and a point of the chart, away from every special position.
-const NU: [f64; 3] = [0.3, -0.2, 1.5];
-const POINT: State = [0.3, -0.2, 0.5, 0.4];
-
-fn show(x: f64) -> String {
-    if x.abs() < 1e-12 {
-        "0 (|.| < 1e-12)".to_string()
-    } else {
-        format!("{x:.4e}")
-    }
-}
+pub const NU: [f64; 3] = [0.3, -0.2, 1.5];
+pub const POINT: State = [0.3, -0.2, 0.5, 0.4];
 
 /// The residuals of the proof's two identities with Gamma and with Gamma^-, and the spread of
 /// eq. (HamUWV) - eq. (HamRed) over three chart points.
@@ -32,7 +21,8 @@ pub struct Residuals {
     pub spread: f64,
 }
 
-/// See [`gamma_minus`].
+/// At [`NU`] and [`POINT`]: `Pi1 P2 - Pi2 P1 - (q1 p~2 - q2 p~1)(nu^a . G) - nu2 p~1 + nu1 p~2`
+/// and `P3^2 - (nu^a . G)^2` for G = Gamma = A^t e3 and G = Gamma^- = -A e3.
 pub fn gamma_minus_residuals() -> Residuals {
     let m = Kirchhoff::new(Vehicle::numparams(), NU, 6.0);
     let v = m.vehicle;
@@ -60,44 +50,6 @@ pub fn gamma_minus_residuals() -> Residuals {
     }
 }
 
-/// Prop. prop:SO2Rred: Gamma^- is printed as A^t e3, and the proof's identities for
-/// Pi1 P2 - Pi2 P1 and P3^2 use Gamma = A^t e3, yet eq. (HamRed) (which uses
-/// Gamma^- = q1 e1 + q2 e2 - Gamma3 e3 = -A e3) is the one that is right.
-pub fn gamma_minus() -> Erratum {
-    let r = gamma_minus_residuals();
-    Erratum {
-        item: "Prop. prop:SO2Rred, Gamma^- and its proof".into(),
-        printed: "Gamma^- = A^t e3 = q1 e1 + q2 e2 - Gamma3 e3; in the proof \
-                  Pi1 P2 - Pi2 P1 = (q1 p~2 - q2 p~1)(nu^a . Gamma) + nu2 p~1 - nu1 p~2 \
-                  and P3^2 = (nu^a . A^t e3)^2"
-            .into(),
-        computed: format!(
-            "A^t e3 = q1 e1 + q2 e2 + Gamma3 e3 (eq. Aphi) and Gamma^- = -A e3; at nu^a = \
-             (.3, -.2, 1.5), (q, p) = (.3, -.2, .5, .4): Pi1 P2 - Pi2 P1 - right side = {} \
-             with Gamma, {} with Gamma^-; P3^2 - (nu^a . A^t e3)^2 = {}, with Gamma^-: {}; \
-             eq. (HamRed) - eq. (HamUWV) is constant in the chart (spread {} over 3 points)",
-            show(r.cross_gamma),
-            show(r.cross_minus),
-            show(r.p3_gamma),
-            show(r.p3_minus),
-            show(r.spread),
-        ),
-        kind: "label".into(),
-        explanation: "eq. (HamRed) as printed is right: the unreduced model eq. (HamUWV) in \
-                      the chart built from eq. (Aphi) and the definition of canonical momenta \
-                      gives it, and its flow is the flow of eq. (Kirchhoff) (crates/kirchhoff, \
-                      tests/model.rs). Only the name A^t e3 of Gamma^- (it is -A e3, since \
-                      P = A^t nu^a gives P3 = nu^a . A e3) and the Gamma of the two identities \
-                      in the proof are wrong."
-            .into(),
-    }
-}
-
-/// Every disagreement of this part of the paper.
-pub fn disagreements() -> Vec<Erratum> {
-    vec![gamma_minus()]
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -114,6 +66,5 @@ mod tests {
             r.cross_gamma.abs() > 1e-2 && r.p3_gamma.abs() > 1e-2,
             "{r:?}"
         );
-        assert_eq!(gamma_minus().computed.matches("< 1e-12").count(), 3);
     }
 }

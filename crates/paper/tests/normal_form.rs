@@ -1,7 +1,7 @@
 //! The printed normal form (proof of Th:KAMUWV, step 3) against the engine.
 
-use kamnf_birkhoff::paper::{normal_form_errata, read_printed, swap_w, PRINTED_H};
 use kamnf_birkhoff::symbolic;
+use kamnf_paper::normal_form::{normal_form_errata, read_printed, swap_w, PRINTED_H};
 
 #[test]
 fn printed_h4_h6_h8_are_the_engines_with_w1_and_w2_exchanged_and_h8_negated() {
@@ -51,17 +51,17 @@ fn errata_list_names_every_disagreement() {
 
 #[test]
 fn printed_d4_d6_d8_are_the_engines() {
-    use kamnf_birkhoff::paper::{twist_determinant, PRINTED_D};
+    use kamnf_paper::normal_form::PRINTED_D;
     use kamnf_poly::{parse::parse_param, ParamSpace};
+    use kamnf_twist::determinants::twist_determinant;
     let nf = symbolic(4).unwrap();
     let s = ParamSpace::standard();
-    let (omega1, omega2) = kamnf_birkhoff::invariant_route::route::paper_omegas(&nf);
     for (k, printed) in PRINTED_D {
-        let d = twist_determinant(&nf.h[*k], &omega1, &omega2).unwrap();
+        let d = twist_determinant(&nf.h[*k], &nf.omega).unwrap();
         assert_eq!(d, parse_param(&s, printed).unwrap(), "D{}", 2 * k);
         // and the printed H, read literally, would give a different D
         let ph = PRINTED_H.iter().find(|p| p.k == *k).unwrap();
-        let literal = twist_determinant(&read_printed(ph).unwrap().h, &omega1, &omega2).unwrap();
+        let literal = twist_determinant(&read_printed(ph).unwrap().h, &nf.omega).unwrap();
         assert_ne!(literal, d, "D{} from the printed H", 2 * k);
     }
 }

@@ -3,15 +3,15 @@
 //! Th:KAMUWV, step 4 "Twist condition": the align* display "the first three D_{2k} are",
 //! and the display after "Solving D_4 for mu and substituting into D_6 and D_8").
 //!
-//! The printed D's are transcribed once, in CAS syntax, in `kamnf_birkhoff::paper::PRINTED_D`.
+//! The printed D's are transcribed once, in CAS syntax, in `kamnf_paper::normal_form::PRINTED_D`.
 
-use kamnf_birkhoff::paper::PRINTED_D;
+use kamnf_paper::normal_form::PRINTED_D;
 use kamnf_poly::{MPoly, Rat, Ring, UPoly, Vars};
 use kamnf_twist::determinants::{at_f2_one, determinants};
 use kamnf_twist::elimination::eliminate;
 use kamnf_twist::paper;
 
-/// The printed D_{2k}, transcribed once in `kamnf_birkhoff::paper::PRINTED_D`.
+/// The printed D_{2k}, transcribed once in `kamnf_paper::normal_form::PRINTED_D`.
 fn printed_d(k: usize) -> MPoly<Rat> {
     let v = Vars::new(&["f1", "f2", "mu"]).unwrap();
     let s = PRINTED_D.iter().find(|(j, _)| *j == k).unwrap().1;

@@ -9,28 +9,16 @@
 //! the w's cannot be meant: the paper defines A32, which is A31 with f1 and f2 exchanged, and
 //! H6 has no other place for it.
 
-use crate::invariant_route::linear::linearisation;
-use crate::invariant_route::route::{paper_omegas, second_route, w_vars};
-use crate::invariant_route::scalar::Params;
-use crate::normal_form::NormalForm;
+use crate::errata::Erratum;
+use crate::Error;
+use kamnf_birkhoff::invariant_route::route::{second_route, w_vars};
+use kamnf_birkhoff::linear::linearisation;
+use kamnf_birkhoff::NormalForm;
+use kamnf_birkhoff::Params;
 use kamnf_poly::parse::parse_param;
-use kamnf_poly::{Error, MPoly, Param, ParamSpace, Rat, Ring, Show, Style};
-use serde::Serialize;
+use kamnf_poly::{MPoly, Param, ParamSpace, Rat, Ring, Show, Style};
+use kamnf_twist::determinants::twist_determinant;
 use std::sync::Arc;
-
-/// One disagreement between the printed paper and kamnf.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Erratum {
-    /// Where: an equation label or a printed name.
-    pub item: String,
-    /// What the paper prints (transcribed).
-    pub printed: String,
-    /// What kamnf computes.
-    pub computed: String,
-    /// swap, sign, label, exponent, digit, formula, ...
-    pub kind: String,
-    pub explanation: String,
-}
 
 /// The coefficient polynomials A_ij as printed in step 3 of the proof of Th:KAMUWV.
 pub const PRINTED_A: &[(&str, &str)] = &[
@@ -57,6 +45,8 @@ pub const PRINTED_A: &[(&str, &str)] = &[
     ),
 ];
 
+/// D4, D6, D8 as printed in step 4 of the proof of Th:KAMUWV (index k: D_{2k}); defined in
+/// the engine only while crates/twist's tests read it there.
 /// D4, D6, D8 as printed in step 4 of the proof of Th:KAMUWV (index k: D_{2k}).
 pub const PRINTED_D: &[(usize, &str)] = &[
     (2, "128*(f1-f2)^2*(f1+f2)^5*(-(f1+f2)*(f1^2+4*f1*f2+f2^2)*mu+(f1^2+10*f1*f2+f2^2)*f1*f2)"),
@@ -73,11 +63,6 @@ pub const PRINTED_D: &[(usize, &str)] = &[
          +(2*f1^6+211*f1^5*f2+1466*f1^4*f2^2+2642*f1^3*f2^3+1466*f1^2*f2^4+211*f1*f2^5+2*f2^6)*f1^2*f2^2)",
     ),
 ];
-
-/// The twist determinant `D_{2k} = H_{2k}(omega2, omega1)` of the Arnold stability theorem.
-pub fn twist_determinant(h: &MPoly<Param>, omega1: &Param, omega2: &Param) -> Result<Param, Error> {
-    h.eval(&[omega2.clone(), omega1.clone()])
-}
 
 /// A printed H_{2k}: prefactor and the fragment before "1<->2", as (name of A, multiplier,
 /// exponent of w1, exponent of w2), exactly as printed.
@@ -161,7 +146,7 @@ fn lookup(
     decisions: &mut Vec<(String, String, String)>,
 ) -> Result<Param, Error> {
     if let Some((_, s)) = PRINTED_A.iter().find(|(n, _)| *n == name) {
-        return parse_param(space, s);
+        return Ok(parse_param(space, s)?);
     }
     // The only undefined name is A11 in H4; the printed list has A20 and A21 for H4, and
     // A21 is the one not used elsewhere.
@@ -169,7 +154,7 @@ fn lookup(
     let s = PRINTED_A
         .iter()
         .find(|(n, _)| *n == alt)
-        .ok_or_else(|| Error::Parse(format!("{name} is not printed")))?
+        .ok_or_else(|| kamnf_poly::Error::Parse(format!("{name} is not printed")))?
         .1;
     decisions.push((
         name.into(),
@@ -179,7 +164,7 @@ fn lookup(
             2 * k
         ),
     ));
-    parse_param(space, s)
+    Ok(parse_param(space, s)?)
 }
 
 /// The printed H_{2k} as a polynomial, with "1<->2" expanded.
@@ -266,8 +251,7 @@ pub fn normal_form_errata(nf: &NormalForm<Param>) -> Result<Vec<Erratum>, Error>
             .find(|(k, _)| *k == ph.k)
             .map(|(_, s)| parse_param(&space, s))
             .transpose()?;
-        let (omega1, omega2) = paper_omegas(nf);
-        let d_of = |h: &MPoly<Param>| twist_determinant(h, &omega1, &omega2);
+        let d_of = |h: &MPoly<Param>| twist_determinant(h, &nf.omega);
         let d_verdict = match &printed_d {
             Some(d) => format!(
                 "Computed: D{k2} = H{k2}(omega2, omega1) from the engine's H{k2} {} the printed D{k2}; from the printed H{k2} it {}.",
