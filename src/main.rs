@@ -31,6 +31,8 @@ enum Command {
     Report(commands::report::Args),
     /// Twist determinants D4..D2N and the certified twist proof (step 4 of Th:KAMUWV).
     Twist(commands::twist::Args),
+    /// Re-verify a stored proof (kamnf twist --proof FILE) with the independent checker.
+    Check(commands::check::Args),
     /// Reduced periods of eq. (HamToBeNormaled) against the normal forms (Table nf-ok-table).
     Periods(commands::periods::Args),
     /// Stability region of the Kirchhoff vehicle x_e (Th. th:KirStabCond, Th:KAMUWV).
@@ -70,6 +72,7 @@ fn main() -> ExitCode {
         Some(Command::NormalForm(a)) => commands::normal_form::run(&a),
         Some(Command::Errata(a)) => commands::errata::run(&a),
         Some(Command::Twist(a)) => commands::twist::run(&a),
+        Some(Command::Check(a)) => commands::check::run(&a),
         Some(Command::Periods(a)) => commands::periods::run(&a),
         Some(Command::Stability(a)) => commands::stability::run(&a),
         Some(Command::Simulate(a)) => commands::simulate::run(&a),
@@ -79,7 +82,10 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(out) => {
-            print!("{}", out.text);
+            if let Err(e) = output::emit(&out.text) {
+                eprintln!("kamnf: cannot write the output: {e}");
+                return ExitCode::from(2);
+            }
             if out.ok {
                 ExitCode::SUCCESS
             } else {

@@ -11,6 +11,17 @@ pub enum Format {
     Json,
 }
 
+/// Writes `text` to stdout. A reader that has gone away (`kamnf ... | head`) is not an
+/// error: `print!` would panic there.
+pub fn emit(text: &str) -> std::io::Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => r,
+    }
+}
+
 /// Pretty JSON with a trailing newline; serialization of our own types cannot fail.
 pub fn json<T: serde::Serialize>(v: &T) -> String {
     let mut s = serde_json::to_string_pretty(v).expect("serializable");

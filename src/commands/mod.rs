@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod birkhoff;
+pub mod check;
 pub mod errata;
 pub mod normal_form;
 pub mod periods;

@@ -4,7 +4,7 @@
 use crate::output::{json, latex_document, tex_text, Format};
 use crate::Outcome;
 use kamnf_poly::{MPoly, Show, Style};
-use kamnf_twist::check::check;
+use kamnf_twist::check::{check, check_conclusion, check_ids, Verdict};
 use kamnf_twist::determinants::Determinant;
 use kamnf_twist::prove::{check_order, prove, Twist, MAX_ORDER, MIN_ORDER};
 use serde::ser::{SerializeMap, Serializer};
@@ -12,7 +12,7 @@ use serde::Serialize;
 
 #[derive(clap::Args, Clone, Debug)]
 #[command(
-    after_help = "Examples:\n  kamnf twist\n  kamnf twist --order 3\n  kamnf twist --order 5 --format json\n  kamnf twist --format latex > twist.tex"
+    after_help = "Examples:\n  kamnf twist\n  kamnf twist --order 3\n  kamnf twist --order 5 --format json\n  kamnf twist --format latex > twist.tex\n  kamnf twist --proof proof.json && kamnf check proof.json"
 )]
 pub struct Args {
     /// Determinants D4 .. D_{2N}: N >= 3 (D4 and D6 already suffice; the paper uses N = 4),
@@ -21,13 +21,20 @@ pub struct Args {
     pub order: u32,
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
+    /// Also write the whole proof object, with its evidence, to FILE (JSON) for `kamnf check`.
+    #[arg(long, value_name = "FILE")]
+    pub proof: Option<std::path::PathBuf>,
 }
 
 pub fn run(a: &Args) -> Result<Outcome, String> {
     check_order(a.order).map_err(|e| format!("--{e}"))?;
     let t = prove(a.order).map_err(|e| e.to_string())?;
+    if let Some(path) = &a.proof {
+        std::fs::write(path, t.proof.to_json())
+            .map_err(|e| format!("cannot write the proof to {}: {e}", path.display()))?;
+    }
     let verdicts = check(&t.proof);
-    let ok = kamnf_twist::all_verified(&t.proof);
+    let ok = holds(&t.proof, &verdicts);
     let text = match a.format {
         Format::Json => json(&json_value(&t, &verdicts)),
         Format::Text => {
@@ -54,7 +61,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
                     c.statement
                 ));
             }
-            out.push_str(&format!("\n{}\n", conclusion(&t.proof.conclusion, ok)));
+            out.push_str(&format!("\n{}\n", conclusion(&t.proof, &verdicts, ok)));
             out
         }
         Format::Latex => latex_document(&latex_body(&t.determinants, &t.proof, &verdicts, ok)),
@@ -63,8 +70,8 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
 }
 
 /// The JSON object `{"order", "D", "claims", "conclusion"}`.
-pub fn json_value(t: &Twist, verdicts: &[kamnf_twist::check::Verdict]) -> serde_json::Value {
-    let ok = verdicts.iter().all(|(_, r)| r.is_ok());
+pub fn json_value(t: &Twist, verdicts: &[Verdict]) -> serde_json::Value {
+    let ok = holds(&t.proof, verdicts);
     let j = Json {
         order: t.proof.order,
         d: DMap(&t.determinants),
@@ -78,20 +85,35 @@ pub fn json_value(t: &Twist, verdicts: &[kamnf_twist::check::Verdict]) -> serde_
                 kind: c.evidence.kind(),
                 statement: &c.statement,
                 verified: r.is_ok(),
-                error: r.as_ref().err().cloned(),
+                error: r.as_ref().err().map(|e| e.to_string()),
             })
             .collect(),
-        conclusion: conclusion(&t.proof.conclusion, ok),
+        conclusion: conclusion(&t.proof, verdicts, ok),
     };
     serde_json::to_value(j).expect("serializable")
 }
 
-fn conclusion(c: &str, ok: bool) -> String {
-    if ok {
-        c.to_string()
+/// The statement, or why it is not proved: a failed claim, or a conclusion its claims do not
+/// carry (`ok` false from the caller's own checks also withholds it).
+fn conclusion(p: &kamnf_twist::Proof, verdicts: &[Verdict], ok: bool) -> String {
+    let c = &p.conclusion.statement;
+    let why = if !verdicts.iter().all(|(_, r)| r.is_ok()) {
+        "some claim failed to check".to_string()
+    } else if let Err(e) = check_ids(p).and_then(|()| check_conclusion(p, verdicts)) {
+        e.to_string()
+    } else if ok {
+        return c.to_string();
     } else {
-        format!("NOT PROVED: some claim failed to check. (The intended conclusion was: {c})")
-    }
+        "some check failed".to_string()
+    };
+    format!("NOT PROVED: {why}. (The intended conclusion was: {c})")
+}
+
+/// Whether the claims check, their ids are unique and the conclusion follows from them.
+fn holds(p: &kamnf_twist::Proof, verdicts: &[Verdict]) -> bool {
+    verdicts.iter().all(|(_, r)| r.is_ok())
+        && check_ids(p).is_ok()
+        && check_conclusion(p, verdicts).is_ok()
 }
 
 /// `{"4": "...", "6": ...}` in numeric order.
@@ -173,7 +195,7 @@ fn latex_determinant(d: &Determinant) -> String {
 pub fn latex_body(
     dets: &[Determinant],
     proof: &kamnf_twist::Proof,
-    verdicts: &[kamnf_twist::check::Verdict],
+    verdicts: &[Verdict],
     ok: bool,
 ) -> String {
     let mut body = String::new();
@@ -185,7 +207,7 @@ pub fn latex_body(
     for (c, (_, r)) in proof.claims.iter().zip(verdicts) {
         let v = match r {
             Ok(()) => "verified".to_string(),
-            Err(e) => format!("FAILED: {}", tex_text(e)),
+            Err(e) => format!("FAILED: {}", tex_text(&e.to_string())),
         };
         body.push_str(&format!(
             "\\item \\textbf{{{}}} ({}, {v}): {}\n",
@@ -195,6 +217,6 @@ pub fn latex_body(
         ));
     }
     body.push_str("\\end{enumerate}\n\\section*{Conclusion}\n");
-    body.push_str(&tex_text(&conclusion(&proof.conclusion, ok)));
+    body.push_str(&tex_text(&conclusion(proof, verdicts, ok)));
     body
 }

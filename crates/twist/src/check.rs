@@ -3,31 +3,77 @@
 //! composition, derivative, evaluation) and [`crate::modular`]'s Z/p gcd for the modular
 //! claims; in particular it re-derives no gcd, Sturm sequence or eliminant with the code that
 //! found them ([`crate::prove`]): it checks identities that the stored data must satisfy.
+//! Then it holds the [`Conclusion`] to the claims it cites: each must exist, check, and show
+//! what the conclusion needs, and together they must make up a valid argument.
 
-use crate::certificate::{Claim, Evidence, Proof};
+use crate::certificate::{
+    Argument, Citation, Claim, Conclusion, Evidence, Proof, Route, Shows, Subject,
+};
+use crate::error::Error;
 use crate::modular::{gcd_mod_p, rat_mod};
 use kamnf_poly::sturm::Bound;
 use kamnf_poly::{Field, MPoly, Rat, Ring, UPoly, Vars};
 
 /// The verdict for one claim: its id and `Ok` or what failed.
-pub type Verdict = (String, Result<(), String>);
+pub type Verdict = (String, Result<(), Error>);
 
 /// Checks every claim, in order (links may only point to earlier claims).
 pub fn check(proof: &Proof) -> Vec<Verdict> {
     let mut out = Vec::new();
     for (i, c) in proof.claims.iter().enumerate() {
-        let r = check_evidence(&c.evidence).and_then(|()| check_links(c, &proof.claims[..i]));
+        let r = check_evidence(&c.evidence)
+            .and_then(|()| check_links(c, &proof.claims[..i]).map_err(Error::Evidence));
         out.push((c.id.clone(), r));
     }
     out
 }
 
-/// Whether every claim checks and ids are unique.
+/// Everything the checker found about a proof.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Report {
+    /// One verdict per claim, in order.
+    pub claims: Vec<Verdict>,
+    /// Whether there are claims and their ids are unique (citations name claims by id).
+    pub ids: Result<(), Error>,
+    /// Whether the conclusion follows from the claims it cites.
+    pub conclusion: Result<(), Error>,
+}
+
+impl Report {
+    /// Whether the proof holds: every claim checks, ids are unique, the conclusion follows.
+    pub fn holds(&self) -> bool {
+        self.ids.is_ok() && self.conclusion.is_ok() && self.claims.iter().all(|(_, r)| r.is_ok())
+    }
+}
+
+/// Checks the claims, their ids and the conclusion.
+pub fn verify(proof: &Proof) -> Report {
+    let claims = check(proof);
+    let ids = check_ids(proof);
+    let conclusion = check_conclusion(proof, &claims);
+    Report {
+        claims,
+        ids,
+        conclusion,
+    }
+}
+
+/// Whether every claim checks, ids are unique and the conclusion follows from its claims.
 pub fn all_verified(proof: &Proof) -> bool {
+    verify(proof).holds()
+}
+
+/// There are claims, and no two share an id.
+pub fn check_ids(proof: &Proof) -> Result<(), Error> {
+    if proof.claims.is_empty() {
+        return Err(Error::Evidence("the proof has no claims".into()));
+    }
     let mut ids: Vec<&str> = proof.claims.iter().map(|c| c.id.as_str()).collect();
     ids.sort_unstable();
-    let unique = ids.windows(2).all(|w| w[0] != w[1]);
-    unique && !proof.claims.is_empty() && check(proof).iter().all(|(_, r)| r.is_ok())
+    match ids.windows(2).find(|w| w[0] == w[1]) {
+        Some(w) => Err(Error::Evidence(format!("two claims have the id '{}'", w[0]))),
+        None => Ok(()),
+    }
 }
 
 fn check_links(c: &Claim, earlier: &[Claim]) -> Result<(), String> {
@@ -60,8 +106,16 @@ fn fail(msg: &str) -> Result<(), String> {
     Err(msg.to_string())
 }
 
+/// The largest total degree a product or denominator of a stored proof may reach: the
+/// checker refuses, rather than spends hours on, exponents no proof here needs.
+const MAX_DEGREE: u64 = 100_000;
+
 /// Checks one piece of evidence.
-pub fn check_evidence(e: &Evidence) -> Result<(), String> {
+pub fn check_evidence(e: &Evidence) -> Result<(), Error> {
+    evidence(e).map_err(Error::Evidence)
+}
+
+fn evidence(e: &Evidence) -> Result<(), String> {
     match e {
         Evidence::Substitution {
             h,
@@ -89,6 +143,13 @@ pub fn check_evidence(e: &Evidence) -> Result<(), String> {
             unit,
             factors,
         } => {
+            let degree: u64 = factors
+                .iter()
+                .map(|(f, e)| f.degree().unwrap_or(0) as u64 * *e as u64)
+                .sum();
+            if degree > MAX_DEGREE {
+                return fail("a product of too high a degree");
+            }
             let prod = factors
                 .iter()
                 .fold(UPoly::constant(unit.clone()), |acc, (f, e)| {
@@ -202,6 +263,9 @@ fn check_substitution(
     d: &MPoly<Rat>,
     d_den: [u32; 2],
 ) -> Result<(), String> {
+    if h_den.iter().chain(&d_den).any(|&e| e as u64 > MAX_DEGREE) {
+        return fail("a denominator of too high a degree");
+    }
     let names = |p: &MPoly<Rat>| p.vars().names().to_vec();
     if names(h) != ["f1", "f2", "mu", "w1", "w2"] {
         return fail("H must be in the variables f1, f2, mu, w1, w2");
@@ -374,4 +438,349 @@ fn check_root_count(
             "Sturm's theorem gives {n} roots, the claim says {count}"
         ))
     }
+}
+
+/// The region of every root count the conclusion rests on: `f1 > 1` at f2 = 1, which is
+/// `f1 > f2 > 0` by homogeneity.
+fn region() -> (Bound, Bound) {
+    (Bound::Open(Rat::one()), Bound::PosInf)
+}
+
+fn dets(ns: &[u32]) -> String {
+    ns.iter()
+        .map(|n| format!("D{n}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Holds the conclusion to the claims it cites (`verdicts` from [`check`]): the statement is
+/// the one its data gives, the concluded determinants are those of a valid argument, every
+/// argument is valid (its claims exist, check, show what it needs, and make up the argument),
+/// and every "insufficient" pair really has an eliminant with roots.
+pub fn check_conclusion(proof: &Proof, verdicts: &[Verdict]) -> Result<(), Error> {
+    let c: &Conclusion = &proof.conclusion;
+    let no = |m: String| Err(Error::Conclusion(m));
+    if c.statement != c.derive_statement(proof.order) {
+        return no("the statement is not the one its data gives".into());
+    }
+    if c.determinants.is_empty() {
+        return no("it establishes no twist condition".into());
+    }
+    if !c.arguments.iter().any(|a| a.determinants == c.determinants) {
+        return no(format!(
+            "no argument shows that {} never vanish together",
+            dets(&c.determinants)
+        ));
+    }
+    if let Some(n) = c.not_needed.iter().find(|n| c.determinants.contains(n)) {
+        return no(format!("D{n} is said not to be needed, but it is used"));
+    }
+    for a in &c.arguments {
+        check_argument(proof, verdicts, a, true).map_err(Error::Conclusion)?;
+    }
+    for a in &c.insufficient {
+        check_argument(proof, verdicts, a, false).map_err(Error::Conclusion)?;
+    }
+    Ok(())
+}
+
+/// The cited claims of one argument, resolved.
+struct Cited<'a> {
+    list: Vec<(&'a Citation, &'a Evidence)>,
+}
+
+impl<'a> Cited<'a> {
+    fn find(&self, f: impl Fn(&Shows) -> bool) -> Option<&'a Evidence> {
+        self.list.iter().find(|(c, _)| f(&c.shows)).map(|(_, e)| *e)
+    }
+    fn definition(&self, n: u32) -> Option<&'a Evidence> {
+        self.find(|s| matches!(s, Shows::Definition { n: k } if *k == n))
+    }
+    fn d(&self, n: u32) -> Option<&'a MPoly<Rat>> {
+        match self.definition(n)? {
+            Evidence::Substitution { d, .. } => Some(d),
+            _ => None,
+        }
+    }
+    fn mu(&self, n: u32) -> Option<&'a [UPoly]> {
+        match self.find(|s| matches!(s, Shows::Restriction { n: k, .. } if *k == n))? {
+            Evidence::Restriction { mu_coeffs, .. } => Some(mu_coeffs),
+            _ => None,
+        }
+    }
+    fn eliminant(&self, n: u32) -> Option<&'a UPoly> {
+        match self.find(|s| matches!(s, Shows::Elimination { n: k } if *k == n))? {
+            Evidence::Elimination { result, .. } => Some(result),
+            _ => None,
+        }
+    }
+    fn printed(&self, n: u32) -> Option<&'a UPoly> {
+        match self.find(|s| matches!(s, Shows::PrintedNumerator { n: k } if *k == n))? {
+            Evidence::Product { factors, .. } => factors.last().map(|(p, _)| p),
+            _ => None,
+        }
+    }
+    fn gcd(&self, printed: bool, of: &[u32]) -> Option<&'a UPoly> {
+        let e = self.find(|s| match s {
+            Shows::PrintedGcd { of: o } => printed && o == of,
+            Shows::EliminantGcd { of: o } => !printed && o == of,
+            _ => false,
+        })?;
+        match e {
+            Evidence::Gcd { gcd, .. } => Some(gcd),
+            _ => None,
+        }
+    }
+    fn subject(&self, s: &Subject) -> Option<&'a UPoly> {
+        match s {
+            Subject::MuCoefficient => self.mu(4)?.get(1),
+            Subject::Eliminant(n) => self.eliminant(*n),
+            Subject::EliminantGcd(of) => self.gcd(false, of),
+            Subject::PrintedGcd(of) => self.gcd(true, of),
+        }
+    }
+}
+
+/// Whether `f` has no root in f1 > 1: a non-zero constant, or linear with its root at most 1
+/// (the factors f1 - 1, f1 + 1 of the printed numerators' relation to the eliminants).
+fn no_root_in_region(f: &UPoly) -> bool {
+    match f.degree() {
+        Some(0) => true,
+        Some(1) => {
+            let c = f.coeffs();
+            c[1].inv()
+                .is_some_and(|i| c[0].neg().mul(&i) <= Rat::one())
+        }
+        _ => false,
+    }
+}
+
+/// One argument: its determinants are D4 and later ones that the proof computed; it cites,
+/// for each, the definition, homogeneity and restriction to f2 = 1, and that C1 has no root
+/// on the region; then for a pair (D4, D_n) the elimination of mu and the root count of R_n
+/// (0 when it `establishes`, else at least 1), and for the paper's route the two gcds with no
+/// root. Every cited claim must exist, check, be of the kind its role needs and be about the
+/// polynomials of the other cited claims (compared here, not taken from the links).
+fn check_argument(
+    proof: &Proof,
+    verdicts: &[Verdict],
+    a: &Argument,
+    establishes: bool,
+) -> Result<(), String> {
+    let ds = &a.determinants;
+    let name = dets(ds);
+    let ok_dets = ds.first() == Some(&4)
+        && ds.windows(2).all(|w| w[0] < w[1])
+        && ds.iter().all(|n| n % 2 == 0 && *n <= 2 * proof.order);
+    let ok_shape = match a.route {
+        Route::Pair => ds.len() == 2,
+        Route::Paper => ds.len() == 3 && establishes,
+    };
+    if !ok_dets || !ok_shape {
+        return Err(format!(
+            "an argument about [{name}] is not one: a {:?} route needs D4 and {} later computed determinant(s)",
+            a.route,
+            if a.route == Route::Pair { 1 } else { 2 }
+        ));
+    }
+    let mut list = Vec::new();
+    for c in &a.cites {
+        let i = proof
+            .claims
+            .iter()
+            .position(|x| x.id == c.claim)
+            .ok_or_else(|| format!("cites the missing claim '{}'", c.claim))?;
+        if verdicts.get(i).is_none_or(|(_, r)| r.is_err()) {
+            return Err(format!("cites claim '{}', which does not check", c.claim));
+        }
+        let e = &proof.claims[i].evidence;
+        if e.kind() != c.shows.kind() {
+            return Err(format!(
+                "cites claim '{}' ({}) for what needs {} evidence",
+                c.claim,
+                e.kind(),
+                c.shows.kind()
+            ));
+        }
+        list.push((c, e));
+    }
+    let cited = Cited { list };
+    let region = region();
+    // What the route needs, each once.
+    let mut needs: Vec<Shows> = Vec::new();
+    let roots = |subject| Shows::RootCount {
+        subject,
+        lo: region.0.clone(),
+        hi: region.1.clone(),
+        count: 0,
+    };
+    needs.push(roots(Subject::MuCoefficient));
+    match a.route {
+        Route::Pair => {
+            needs.push(Shows::Elimination { n: ds[1] });
+            needs.push(roots(Subject::Eliminant(ds[1])));
+        }
+        Route::Paper => {
+            let of = ds[1..].to_vec();
+            for &n in &of {
+                needs.push(Shows::Elimination { n });
+                needs.push(Shows::PrintedNumerator { n });
+            }
+            needs.push(Shows::EliminantGcd { of: of.clone() });
+            needs.push(roots(Subject::EliminantGcd(of.clone())));
+            needs.push(Shows::PrintedGcd { of: of.clone() });
+            needs.push(roots(Subject::PrintedGcd(of)));
+        }
+    }
+    for &n in ds {
+        let present = |f: &dyn Fn(&Shows) -> bool| a.cites.iter().any(|c| f(&c.shows));
+        if !present(&|s| matches!(s, Shows::Definition { n: k } if *k == n))
+            || !present(&|s| matches!(s, Shows::Homogeneous { n: k } if *k == n))
+            || !present(&|s| matches!(s, Shows::Restriction { n: k, .. } if *k == n))
+        {
+            return Err(format!(
+                "the argument about [{name}] does not cite the definition, homogeneity and restriction to f2 = 1 of D{n}"
+            ));
+        }
+    }
+    for need in &needs {
+        let found = a.cites.iter().find(|c| match (&c.shows, need) {
+            (Shows::RootCount { subject: s, .. }, Shows::RootCount { subject: t, .. }) => s == t,
+            (s, t) => s == t,
+        });
+        if found.is_none() {
+            return Err(format!(
+                "the argument about [{name}] cites no {} claim for {need:?}",
+                need.kind()
+            ));
+        }
+    }
+    let omegas = match cited.definition(4) {
+        Some(Evidence::Substitution { omega1, omega2, .. }) => (omega1, omega2),
+        _ => return Err(format!("the argument about [{name}] has no definition of D4")),
+    };
+    for (c, e) in &cited.list {
+        let id = &c.claim;
+        let bad = |what: &str| Err(format!("claim '{id}' {what}"));
+        match (&c.shows, e) {
+            (
+                Shows::Definition { n },
+                Evidence::Substitution {
+                    h, omega1, omega2, ..
+                },
+            ) => {
+                if !ds.contains(n) {
+                    return bad(&format!("defines D{n}, which the argument is not about"));
+                }
+                let degree = n / 2;
+                if h.is_zero()
+                    || h.terms()
+                        .any(|(x, _)| x.len() != 5 || x[3] + x[4] != degree)
+                {
+                    return bad(&format!(
+                        "is not about H{n} (not homogeneous of degree {degree} in w1, w2)"
+                    ));
+                }
+                if (omega1, omega2) != omegas {
+                    return bad("uses other frequencies than the definition of D4");
+                }
+            }
+            (Shows::Homogeneous { n }, Evidence::Homogeneous { poly, .. }) => {
+                if cited.d(*n) != Some(poly) {
+                    return bad(&format!("is not about the numerator of D{n}"));
+                }
+            }
+            (Shows::Restriction { n, mu_degree }, Evidence::Restriction { poly, mu_coeffs }) => {
+                if cited.d(*n) != Some(poly) {
+                    return bad(&format!("is not about the numerator of D{n}"));
+                }
+                if mu_coeffs.len() != mu_degree + 1 || (*n == 4 && *mu_degree != 1) {
+                    return bad(&format!(
+                        "gives D{n} mu-degree {}, not the {mu_degree} cited (D4 must be linear in mu)",
+                        mu_coeffs.len().saturating_sub(1)
+                    ));
+                }
+            }
+            (Shows::Elimination { n }, Evidence::Elimination { c0, c1, target, .. }) => {
+                let d4 = cited.mu(4).unwrap_or_default();
+                if d4.len() != 2 || c0 != &d4[0] || c1 != &d4[1] {
+                    return bad("does not solve D4 = C1 mu + C0 for mu");
+                }
+                if cited.mu(*n) != Some(target.as_slice()) {
+                    return bad(&format!("does not substitute into all of D{n} at f2 = 1"));
+                }
+            }
+            (Shows::PrintedNumerator { n }, Evidence::Product { poly, unit, factors }) => {
+                if cited.eliminant(*n) != Some(poly) {
+                    return bad(&format!("is not about R{n}"));
+                }
+                let rest = &factors[..factors.len().saturating_sub(1)];
+                if unit.is_zero() || rest.iter().any(|(f, _)| !no_root_in_region(f)) {
+                    return bad("has a factor besides the printed numerator that may vanish on f1 > 1");
+                }
+            }
+            (Shows::EliminantGcd { of }, Evidence::Gcd { a: x, b: y, .. })
+            | (Shows::PrintedGcd { of }, Evidence::Gcd { a: x, b: y, .. }) => {
+                let printed = matches!(c.shows, Shows::PrintedGcd { .. });
+                let of_ok = of.len() == 2 && of.as_slice() == &ds[1..];
+                let get = |n| {
+                    if printed {
+                        cited.printed(n)
+                    } else {
+                        cited.eliminant(n)
+                    }
+                };
+                if !of_ok || get(of[0]) != Some(x) || get(of[1]) != Some(y) {
+                    return bad(&format!(
+                        "is not the gcd of the {} of {}",
+                        if printed { "printed numerators" } else { "eliminants" },
+                        dets(of)
+                    ));
+                }
+            }
+            (
+                Shows::RootCount {
+                    subject,
+                    lo,
+                    hi,
+                    count,
+                },
+                Evidence::RootCount {
+                    poly,
+                    lo: elo,
+                    hi: ehi,
+                    count: ecount,
+                    ..
+                },
+            ) => {
+                if (lo, hi, count) != (elo, ehi, ecount) {
+                    return bad(&format!(
+                        "counts {ecount} root(s) on {elo:?}..{ehi:?}, not the {count} on {lo:?}..{hi:?} cited"
+                    ));
+                }
+                if (lo, hi) != (&region.0, &region.1) {
+                    return bad(&format!("counts roots on {lo:?}..{hi:?}, not on f1 > 1"));
+                }
+                let wanted = match subject {
+                    Subject::Eliminant(_) if !establishes => *count > 0,
+                    _ => *count == 0,
+                };
+                if !wanted {
+                    return bad(&format!(
+                        "counts {count} root(s) on f1 > 1; the argument needs {}",
+                        if establishes || !matches!(subject, Subject::Eliminant(_)) {
+                            "0"
+                        } else {
+                            "at least 1"
+                        }
+                    ));
+                }
+                if cited.subject(subject) != Some(poly) {
+                    return bad(&format!("is not about {subject:?} of the other cited claims"));
+                }
+            }
+            _ => return bad("is of the wrong kind"),
+        }
+    }
+    Ok(())
 }

@@ -6,7 +6,8 @@
 //! - [`paper`]: what the paper prints in step 4, transcribed;
 //! - [`certificate`]: the proof object (claims and evidence, serde-serializable);
 //! - [`prove`]: builds it; [`check`]: re-verifies it from the object alone;
-//! - [`modular`]: gcds over Z/p, the second check of every gcd.
+//! - [`modular`]: gcds over Z/p, the second check of every gcd;
+//! - [`error`]: the crate's one error type.
 //!
 //! ```
 //! let t = kamnf_twist::prove::prove(3).unwrap();
@@ -17,10 +18,12 @@ pub mod certificate;
 pub mod check;
 pub mod determinants;
 pub mod elimination;
+pub mod error;
 pub mod modular;
 pub mod paper;
 pub mod prove;
 
-pub use certificate::{Claim, Evidence, Proof};
-pub use check::{all_verified, check};
+pub use certificate::{Claim, Conclusion, Evidence, Proof};
+pub use check::{all_verified, check, verify};
+pub use error::Error;
 pub use prove::{prove, Twist};

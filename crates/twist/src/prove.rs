@@ -2,7 +2,8 @@
 //! the paper's argument claim by claim, made precise, plus the stronger certificates (Sturm
 //! counts on the physical region f1 > f2 > 0, modular gcds, what D10, D12 add).
 
-use crate::certificate::{Claim, Evidence, Proof};
+use crate::certificate::{Argument, Citation, Claim, Conclusion, Evidence, Proof, Route, Shows, Subject};
+use crate::error::{Error, Result};
 use crate::determinants::{
     at_f2_one, common_denominator, determinants, homogeneous_degree, numerator_and_den, Determinant,
 };
@@ -10,7 +11,7 @@ use crate::elimination::{eliminate, linear_factors, show_factored, split_linear_
 use crate::paper;
 use kamnf_birkhoff::NormalForm;
 use kamnf_poly::sturm::{count_roots, Bound, SturmSequence};
-use kamnf_poly::{Error, Field, Param, Rat, Ring, Style, UPoly};
+use kamnf_poly::{Field, Param, Rat, Ring, Style, UPoly};
 
 /// The smallest order with a proof: D4 and D6 already cannot vanish together on f1 > f2 > 0.
 /// (D4 alone vanishes on the curve mu = -C0(f1)/C1(f1), so N = 2 proves nothing.)
@@ -28,36 +29,29 @@ pub struct Twist {
 }
 
 /// Checks `order` against [`MIN_ORDER`] and [`MAX_ORDER`], with the reason in the message.
-pub fn check_order(order: u32) -> Result<(), String> {
-    if order < 2 {
-        return Err(format!(
-            "order {order}: the first twist determinant is D4 (order 2), and a proof needs D4 and D6 (order at least {MIN_ORDER})"
-        ));
-    }
-    if order < MIN_ORDER {
-        return Err(format!(
-            "order {order}: D4 alone vanishes on the curve mu = f1(f1^2+10f1f2+f2^2)f2/((f1+f2)(f1^2+4f1f2+f2^2)) inside f1 > f2 > 0, so no twist proof; use order >= {MIN_ORDER} (D4, D6 suffice; the paper uses D8, order 4)"
-        ));
-    }
-    if order > MAX_ORDER {
-        return Err(format!(
-            "order {order}: at most {MAX_ORDER} (D{}) is supported here",
-            2 * MAX_ORDER
-        ));
-    }
-    Ok(())
+pub fn check_order(order: u32) -> Result<()> {
+    let why = if order < 2 {
+        format!("the first twist determinant is D4 (order 2), and a proof needs D4 and D6 (order at least {MIN_ORDER})")
+    } else if order < MIN_ORDER {
+        format!("D4 alone vanishes on the curve mu = f1(f1^2+10f1f2+f2^2)f2/((f1+f2)(f1^2+4f1f2+f2^2)) inside f1 > f2 > 0, so no twist proof; use order >= {MIN_ORDER} (D4, D6 suffice; the paper uses D8, order 4)")
+    } else if order > MAX_ORDER {
+        format!("at most {MAX_ORDER} (D{}) is supported here", 2 * MAX_ORDER)
+    } else {
+        return Ok(());
+    };
+    Err(Error::Order { order, why })
 }
 
 /// Computes the symbolic normal form through H_{2N} (by the consolidated route, which the
 /// birkhoff tests compare with the direct one) and proves.
-pub fn prove(order: u32) -> Result<Twist, Error> {
-    check_order(order).map_err(Error::Parse)?;
+pub fn prove(order: u32) -> Result<Twist> {
+    check_order(order)?;
     let nf = kamnf_birkhoff::consolidate::symbolic_fast(order)?;
     prove_from(&nf)
 }
 
 /// Sturm evidence that `p` has its actual number of distinct roots in `lo ◁ x ◁ hi`.
-pub fn root_count_evidence(p: &UPoly, lo: Bound, hi: Bound) -> Result<(Evidence, usize), Error> {
+pub fn root_count_evidence(p: &UPoly, lo: Bound, hi: Bound) -> Result<(Evidence, usize)> {
     let seq = SturmSequence::new(p)?;
     let polys = seq.polys;
     let m = polys.len() - 1;
@@ -73,7 +67,7 @@ pub fn root_count_evidence(p: &UPoly, lo: Bound, hi: Bound) -> Result<(Evidence,
     let reduced = polys
         .iter()
         .map(|q| Ok(q.div_rem(&polys[m])?.0))
-        .collect::<Result<Vec<_>, Error>>()?;
+        .collect::<Result<Vec<_>>>()?;
     let count = count_roots(p, lo.clone(), hi.clone())?;
     Ok((
         Evidence::RootCount {
@@ -142,8 +136,8 @@ fn region() -> (Bound, Bound) {
 }
 
 /// The proof from a symbolic normal form through H_{2N}, N >= [`MIN_ORDER`].
-pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist, Error> {
-    check_order(nf.order).map_err(Error::Parse)?;
+pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist> {
+    check_order(nf.order)?;
     let dets = determinants(nf)?;
     let mut claims: Vec<Claim> = Vec::new();
     let (om1, _) = numerator_and_den(&nf.omega1);
@@ -169,7 +163,7 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist, Error> {
             },
         ));
         let deg = homogeneous_degree(&d).ok_or_else(|| {
-            Error::Parse(format!(
+            Error::Unexpected(format!(
                 "the numerator of D{n} is not homogeneous in (f1, f2, mu)"
             ))
         })?;
@@ -218,7 +212,7 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist, Error> {
 
     let d4 = &restricted[0].1;
     if d4.len() != 2 {
-        return Err(Error::Parse("D4 is not linear in mu".into()));
+        return Err(Error::Unexpected("D4 is not linear in mu".into()));
     }
     let (c0, c1) = (d4[0].clone(), d4[1].clone());
     let [xm1, xp1, _] = linear_factors();
@@ -287,7 +281,7 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist, Error> {
     );
     let (ev, n1) = root_count_evidence(&c1, lo.clone(), hi.clone())?;
     if n1 != 0 {
-        return Err(Error::Parse(
+        return Err(Error::Unexpected(
             "the mu-coefficient of D4 vanishes for some f1 > 1".into(),
         ));
     }
@@ -325,7 +319,7 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist, Error> {
         }
         claims.push(c);
         let (unit, e, rest) = split_linear_factors(&r)
-            .ok_or_else(|| Error::Parse(format!("R{n} is zero: D{n} vanishes on D4 = 0")))?;
+            .ok_or_else(|| Error::Unexpected(format!("R{n} is zero: D{n} vanishes on D4 = 0")))?;
         let mut factors = vec![
             (xm1.clone(), e[0]),
             (xp1.clone(), e[1]),
@@ -382,6 +376,7 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist, Error> {
     }
 
     // The paper's route: gcd of the two printed numerators, and of the full eliminants.
+    let mut paper_route = None;
     if nf.order >= 4 {
         let (p6, p8) = (paper::NUMERATOR_6.expand(), paper::NUMERATOR_8.expand());
         let (ev, g) = gcd_evidence(&p6, &p8);
@@ -407,7 +402,7 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist, Error> {
             )
             .link("poly", "printed.gcd", "gcd"),
         );
-        let (ev, _) = root_count_evidence(&g, lo.clone(), hi.clone())?;
+        let (ev, printed_roots) = root_count_evidence(&g, lo.clone(), hi.clone())?;
         claims.push(
             Claim::new(
                 "printed.gcd.roots",
@@ -424,7 +419,7 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist, Error> {
                 .link("b", "R8.elimination", "result"),
         );
         claims.extend(modular_claims("R6R8.gcd", r6, r8, &g68));
-        let (ev, _) = root_count_evidence(&g68, lo.clone(), hi.clone())?;
+        let (ev, full_roots) = root_count_evidence(&g68, lo.clone(), hi.clone())?;
         claims.push(
             Claim::new(
                 "R6R8.gcd.roots",
@@ -433,6 +428,9 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist, Error> {
             )
             .link("poly", "R6R8.gcd", "gcd"),
         );
+        if printed_roots == 0 && full_roots == 0 {
+            paper_route = Some(paper_argument(&restricted, &lo, &hi));
+        }
         // Later orders: does D_{2k} also vanish on the common zeros of the earlier ones?
         let mut prev_id = "R6R8.gcd".to_string();
         let mut prev = g68;
@@ -455,25 +453,7 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist, Error> {
         }
     }
 
-    let both: Vec<String> = eliminants
-        .iter()
-        .filter(|(_, _, c)| *c == 0)
-        .map(|(n, _, _)| format!("D{n}"))
-        .collect();
-    let conclusion = format!(
-        "Verdict: for f1 > f2 > 0 and every mu, D4 and D6 never vanish together (claims D4.mu_coefficient.roots, R6.elimination, R6.roots), so the twist condition D_2k != 0 holds for k = 2 or 3 and the Arnold stability theorem gives Theorem Th:KAMUWV; D8 is not needed.{} D4 paired with each of [{}] alone suffices.{}",
-        if nf.order >= 4 {
-            " The paper's route (D4, D6, D8; gcd of the two printed numerators, claims printed.gcd*, R6R8.gcd*) is verified too, and its printed numerators agree exactly with the engine (R6.paper, R8.paper)."
-        } else {
-            " (The paper's route through D8 needs order 4.)"
-        },
-        both.join(", "),
-        eliminants
-            .iter()
-            .filter(|(_, _, c)| *c > 0)
-            .map(|(n, _, c)| format!(" D4 = D{n} = 0 has {c} solution curve(s) over f1 > 1, so D{n} alone would not do."))
-            .collect::<String>()
-    );
+    let conclusion = conclude(nf.order, &restricted, &eliminants, paper_route, &lo, &hi);
     Ok(Twist {
         determinants: dets,
         proof: Proof {
@@ -482,4 +462,134 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist, Error> {
             conclusion,
         },
     })
+}
+
+/// The citations saying that `D_n` is `H_n(omega2, omega1)`, homogeneous, and what it is at
+/// f2 = 1 (with its mu-degree), for each n of `ns`; then that C1 has no root on the region.
+fn setup(restricted: &[(u32, Vec<UPoly>)], ns: &[u32], lo: &Bound, hi: &Bound) -> Vec<Citation> {
+    let cite = |claim: String, shows| Citation { claim, shows };
+    let mut out = Vec::new();
+    for &n in ns {
+        let mu_degree = restricted
+            .iter()
+            .find(|(k, _)| *k == n)
+            .map_or(0, |(_, mu)| mu.len().saturating_sub(1));
+        out.push(cite(format!("D{n}.definition"), Shows::Definition { n }));
+        out.push(cite(format!("D{n}.homogeneous"), Shows::Homogeneous { n }));
+        out.push(cite(format!("D{n}.f2=1"), Shows::Restriction { n, mu_degree }));
+    }
+    out.push(cite(
+        "D4.mu_coefficient.roots".into(),
+        Shows::RootCount {
+            subject: Subject::MuCoefficient,
+            lo: lo.clone(),
+            hi: hi.clone(),
+            count: 0,
+        },
+    ));
+    out
+}
+
+/// D4 with D_n: solve D4 = 0 for mu, substitute, count the eliminant's roots (`count`).
+fn pair_argument(
+    restricted: &[(u32, Vec<UPoly>)],
+    n: u32,
+    count: usize,
+    lo: &Bound,
+    hi: &Bound,
+) -> Argument {
+    let mut cites = setup(restricted, &[4, n], lo, hi);
+    cites.push(Citation {
+        claim: format!("R{n}.elimination"),
+        shows: Shows::Elimination { n },
+    });
+    cites.push(Citation {
+        claim: format!("R{n}.roots"),
+        shows: Shows::RootCount {
+            subject: Subject::Eliminant(n),
+            lo: lo.clone(),
+            hi: hi.clone(),
+            count,
+        },
+    });
+    Argument {
+        route: Route::Pair,
+        determinants: vec![4, n],
+        cites,
+    }
+}
+
+/// The paper's route through D6 and D8: the gcds of the printed numerators and of the full
+/// eliminants have no root on the region.
+fn paper_argument(restricted: &[(u32, Vec<UPoly>)], lo: &Bound, hi: &Bound) -> Argument {
+    let mut cites = setup(restricted, &[4, 6, 8], lo, hi);
+    let mut cite = |claim: &str, shows| {
+        cites.push(Citation {
+            claim: claim.into(),
+            shows,
+        })
+    };
+    let roots = |subject| Shows::RootCount {
+        subject,
+        lo: lo.clone(),
+        hi: hi.clone(),
+        count: 0,
+    };
+    cite("R6.elimination", Shows::Elimination { n: 6 });
+    cite("R8.elimination", Shows::Elimination { n: 8 });
+    cite("R6.paper", Shows::PrintedNumerator { n: 6 });
+    cite("R8.paper", Shows::PrintedNumerator { n: 8 });
+    cite("printed.gcd", Shows::PrintedGcd { of: vec![6, 8] });
+    cite("printed.gcd.roots", roots(Subject::PrintedGcd(vec![6, 8])));
+    cite("R6R8.gcd", Shows::EliminantGcd { of: vec![6, 8] });
+    cite("R6R8.gcd.roots", roots(Subject::EliminantGcd(vec![6, 8])));
+    Argument {
+        route: Route::Paper,
+        determinants: vec![4, 6, 8],
+        cites,
+    }
+}
+
+/// The conclusion from what the claims found: every pair (D4, D_n) whose eliminant has no
+/// root is an argument, the first of them (else the paper's route) the main one; pairs whose
+/// eliminant has roots are recorded as insufficient. Nothing is concluded that no claim shows.
+fn conclude(
+    order: u32,
+    restricted: &[(u32, Vec<UPoly>)],
+    eliminants: &[(u32, UPoly, usize)],
+    paper_route: Option<Argument>,
+    lo: &Bound,
+    hi: &Bound,
+) -> Conclusion {
+    let (mut arguments, mut insufficient) = (Vec::new(), Vec::new());
+    for (n, _, cnt) in eliminants {
+        let a = pair_argument(restricted, *n, *cnt, lo, hi);
+        if *cnt == 0 {
+            arguments.push(a);
+        } else {
+            insufficient.push(a);
+        }
+    }
+    arguments.extend(paper_route);
+    let determinants = arguments
+        .first()
+        .map(|a| a.determinants.clone())
+        .unwrap_or_default();
+    let not_needed = if determinants.is_empty() {
+        Vec::new()
+    } else {
+        [4, 6, 8]
+            .into_iter()
+            .filter(|n| !determinants.contains(n))
+            .collect()
+    };
+    let mut c = Conclusion {
+        determinants,
+        not_needed,
+        arguments,
+        insufficient,
+        statement: String::new(),
+    };
+    c.statement = c.derive_statement(order);
+    c
 }
