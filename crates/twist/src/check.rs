@@ -541,6 +541,23 @@ impl<'a> Cited<'a> {
     }
 }
 
+/// `(1, +inf)`, `[0, 2)`: an interval as people write it.
+fn interval(lo: &Bound, hi: &Bound) -> String {
+    let l = match lo {
+        Bound::NegInf => "(-inf".to_string(),
+        Bound::PosInf => "(+inf".to_string(),
+        Bound::Open(t) => format!("({t}"),
+        Bound::Closed(t) => format!("[{t}"),
+    };
+    let h = match hi {
+        Bound::PosInf => "+inf)".to_string(),
+        Bound::NegInf => "-inf)".to_string(),
+        Bound::Open(t) => format!("{t})"),
+        Bound::Closed(t) => format!("{t}]"),
+    };
+    format!("{l}, {h}")
+}
+
 /// Whether `f` has no root in f1 > 1: a non-zero constant, or linear with its root at most 1
 /// (the factors f1 - 1, f1 + 1 of the printed numerators' relation to the eliminants).
 fn no_root_in_region(f: &UPoly) -> bool {
@@ -755,11 +772,13 @@ fn check_argument(
             ) => {
                 if (lo, hi, count) != (elo, ehi, ecount) {
                     return bad(&format!(
-                        "counts {ecount} root(s) on {elo:?}..{ehi:?}, not the {count} on {lo:?}..{hi:?} cited"
+                        "counts {ecount} root(s) on {}, not the {count} on {} cited",
+                        interval(elo, ehi),
+                        interval(lo, hi)
                     ));
                 }
                 if (lo, hi) != (&region.0, &region.1) {
-                    return bad(&format!("counts roots on {lo:?}..{hi:?}, not on f1 > 1"));
+                    return bad(&format!("counts roots on {}, not on f1 > 1", interval(lo, hi)));
                 }
                 let wanted = match subject {
                     Subject::Eliminant(_) if !establishes => *count > 0,

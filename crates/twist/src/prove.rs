@@ -428,9 +428,7 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist> {
             )
             .link("poly", "R6R8.gcd", "gcd"),
         );
-        if printed_roots == 0 && full_roots == 0 {
-            paper_route = Some(paper_argument(&restricted, &lo, &hi));
-        }
+        paper_route = Some((printed_roots, full_roots));
         // Later orders: does D_{2k} also vanish on the common zeros of the earlier ones?
         let mut prev_id = "R6R8.gcd".to_string();
         let mut prev = g68;
@@ -453,7 +451,12 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist> {
         }
     }
 
-    let conclusion = conclude(nf.order, &restricted, &eliminants, paper_route, &lo, &hi);
+    let mu_degrees: Vec<(u32, usize)> = restricted
+        .iter()
+        .map(|(n, mu)| (*n, mu.len().saturating_sub(1)))
+        .collect();
+    let roots: Vec<(u32, usize)> = eliminants.iter().map(|(n, _, c)| (*n, *c)).collect();
+    let conclusion = conclude(nf.order, &mu_degrees, &roots, paper_route);
     Ok(Twist {
         determinants: dets,
         proof: Proof {
@@ -466,14 +469,14 @@ pub fn prove_from(nf: &NormalForm<Param>) -> Result<Twist> {
 
 /// The citations saying that `D_n` is `H_n(omega2, omega1)`, homogeneous, and what it is at
 /// f2 = 1 (with its mu-degree), for each n of `ns`; then that C1 has no root on the region.
-fn setup(restricted: &[(u32, Vec<UPoly>)], ns: &[u32], lo: &Bound, hi: &Bound) -> Vec<Citation> {
+fn setup(mu_degrees: &[(u32, usize)], ns: &[u32], lo: &Bound, hi: &Bound) -> Vec<Citation> {
     let cite = |claim: String, shows| Citation { claim, shows };
     let mut out = Vec::new();
     for &n in ns {
-        let mu_degree = restricted
+        let mu_degree = mu_degrees
             .iter()
             .find(|(k, _)| *k == n)
-            .map_or(0, |(_, mu)| mu.len().saturating_sub(1));
+            .map_or(0, |(_, d)| *d);
         out.push(cite(format!("D{n}.definition"), Shows::Definition { n }));
         out.push(cite(format!("D{n}.homogeneous"), Shows::Homogeneous { n }));
         out.push(cite(format!("D{n}.f2=1"), Shows::Restriction { n, mu_degree }));
@@ -492,13 +495,13 @@ fn setup(restricted: &[(u32, Vec<UPoly>)], ns: &[u32], lo: &Bound, hi: &Bound) -
 
 /// D4 with D_n: solve D4 = 0 for mu, substitute, count the eliminant's roots (`count`).
 fn pair_argument(
-    restricted: &[(u32, Vec<UPoly>)],
+    mu_degrees: &[(u32, usize)],
     n: u32,
     count: usize,
     lo: &Bound,
     hi: &Bound,
 ) -> Argument {
-    let mut cites = setup(restricted, &[4, n], lo, hi);
+    let mut cites = setup(mu_degrees, &[4, n], lo, hi);
     cites.push(Citation {
         claim: format!("R{n}.elimination"),
         shows: Shows::Elimination { n },
@@ -521,8 +524,8 @@ fn pair_argument(
 
 /// The paper's route through D6 and D8: the gcds of the printed numerators and of the full
 /// eliminants have no root on the region.
-fn paper_argument(restricted: &[(u32, Vec<UPoly>)], lo: &Bound, hi: &Bound) -> Argument {
-    let mut cites = setup(restricted, &[4, 6, 8], lo, hi);
+fn paper_argument(mu_degrees: &[(u32, usize)], lo: &Bound, hi: &Bound) -> Argument {
+    let mut cites = setup(mu_degrees, &[4, 6, 8], lo, hi);
     let mut cite = |claim: &str, shows| {
         cites.push(Citation {
             claim: claim.into(),
@@ -550,27 +553,31 @@ fn paper_argument(restricted: &[(u32, Vec<UPoly>)], lo: &Bound, hi: &Bound) -> A
     }
 }
 
-/// The conclusion from what the claims found: every pair (D4, D_n) whose eliminant has no
-/// root is an argument, the first of them (else the paper's route) the main one; pairs whose
-/// eliminant has roots are recorded as insufficient. Nothing is concluded that no claim shows.
-fn conclude(
+/// The conclusion from what the claims found, citing the claims [`prove_from`] makes:
+/// `mu_degrees` of each D_n at f2 = 1, `eliminant_roots` the root count of each R_n on
+/// f1 > 1, `paper_roots` those of the printed and the full gcd (order >= 4). Every pair
+/// (D4, D_n) whose eliminant has no root is an argument, the first of them (else the paper's
+/// route, when both its gcds have no root) the main one; pairs whose eliminant has roots are
+/// recorded as insufficient. Nothing is concluded that no claim shows.
+pub fn conclude(
     order: u32,
-    restricted: &[(u32, Vec<UPoly>)],
-    eliminants: &[(u32, UPoly, usize)],
-    paper_route: Option<Argument>,
-    lo: &Bound,
-    hi: &Bound,
+    mu_degrees: &[(u32, usize)],
+    eliminant_roots: &[(u32, usize)],
+    paper_roots: Option<(usize, usize)>,
 ) -> Conclusion {
+    let (lo, hi) = region();
     let (mut arguments, mut insufficient) = (Vec::new(), Vec::new());
-    for (n, _, cnt) in eliminants {
-        let a = pair_argument(restricted, *n, *cnt, lo, hi);
-        if *cnt == 0 {
+    for &(n, cnt) in eliminant_roots {
+        let a = pair_argument(mu_degrees, n, cnt, &lo, &hi);
+        if cnt == 0 {
             arguments.push(a);
         } else {
             insufficient.push(a);
         }
     }
-    arguments.extend(paper_route);
+    if paper_roots == Some((0, 0)) {
+        arguments.push(paper_argument(mu_degrees, &lo, &hi));
+    }
     let determinants = arguments
         .first()
         .map(|a| a.determinants.clone())
