@@ -88,3 +88,36 @@ fn bad_input_is_one_line_and_exit_2() {
     let err = String::from_utf8(kamnf(&["twist", "--order", "2"]).stderr).unwrap();
     assert!(err.contains("D4 alone vanishes"), "{err}");
 }
+
+#[test]
+fn proof_writes_the_whole_object_the_same_bytes_and_the_output_is_unchanged() {
+    let dir = std::env::temp_dir().join(format!("kamnf-twist-proof-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (a, b) = (dir.join("a.json"), dir.join("b.json"));
+    let plain = kamnf(&["twist", "--order", "3"]);
+    let with_a = kamnf(&["twist", "--order", "3", "--proof", a.to_str().unwrap()]);
+    let with_b = kamnf(&["twist", "--order", "3", "--proof", b.to_str().unwrap()]);
+    assert_eq!(with_a.status.code(), Some(0));
+    assert_eq!(plain.stdout, with_a.stdout, "--proof changes nothing on stdout");
+    let (ba, bb) = (std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    assert_eq!(ba, bb, "deterministic bytes");
+    assert!(with_b.stdout == plain.stdout);
+    let v: serde_json::Value = serde_json::from_slice(&ba).unwrap();
+    assert_eq!(v["order"], 3);
+    let claims = v["claims"].as_array().unwrap();
+    let r6 = claims.iter().find(|c| c["id"] == "R6.roots").unwrap();
+    assert_eq!(r6["evidence"]["kind"], "root_count");
+    assert_eq!(r6["evidence"]["count"], 0);
+    assert!(r6["evidence"]["sturm"].as_array().unwrap().len() > 2);
+    assert_eq!(v["conclusion"]["determinants"], serde_json::json!([4, 6]));
+    assert_eq!(v["conclusion"]["not_needed"], serde_json::json!([8]));
+    let text = String::from_utf8(plain.stdout).unwrap();
+    let statement = v["conclusion"]["statement"].as_str().unwrap();
+    assert!(text.ends_with(&format!("\n{statement}\n")));
+    // an unwritable path: one line, exit 2
+    let out = kamnf(&["twist", "--order", "3", "--proof", "/nonexistent-dir/p.json"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.starts_with("kamnf: cannot write the proof to /nonexistent-dir/p.json"), "{err}");
+    assert_eq!(err.lines().count(), 1);
+}

@@ -6,7 +6,7 @@
 use crate::output::json;
 use crate::Outcome;
 use kamnf_twist::check::verify;
-use kamnf_twist::Proof;
+use kamnf_twist::{Error, Proof};
 use serde::Serialize;
 
 #[derive(clap::Args, Clone, Debug)]
@@ -65,9 +65,13 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         .collect();
     for (what, res) in [("ids", &r.ids), ("conclusion", &r.conclusion)] {
         if let Err(e) = res {
+            let error = match e {
+                Error::Conclusion(m) => m.clone(),
+                other => other.to_string(),
+            };
             failures.push(Failure {
                 what: what.into(),
-                error: e.to_string(),
+                error,
             });
         }
     }
