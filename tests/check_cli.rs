@@ -62,7 +62,9 @@ fn a_stored_proof_holds() {
     assert!(out.contains(&format!(
         ": the proof holds (order 4): {n} of {n} claims verified by the independent checker"
     )));
-    assert!(out.contains("Conclusion: Verdict: for f1 > f2 > 0 and every mu, D4 and D6 never vanish together"));
+    assert!(out.contains(
+        "Conclusion: Verdict: for f1 > f2 > 0 and every mu, D4 and D6 never vanish together"
+    ));
     assert_eq!(out.lines().count(), 2);
     let (code, out, _) = kamnf(&["check", path.to_str().unwrap(), "--format", "json"]);
     assert_eq!(code, 0);
@@ -76,7 +78,11 @@ fn a_stored_proof_holds() {
 #[test]
 fn a_changed_coefficient_is_rejected() {
     let mut q = stored().1.clone();
-    let i = q.claims.iter().position(|c| c.id == "R6.elimination").unwrap();
+    let i = q
+        .claims
+        .iter()
+        .position(|c| c.id == "R6.elimination")
+        .unwrap();
     let mut v = serde_json::to_value(&q.claims[i].evidence).unwrap();
     let c = v["result"][3].as_str().unwrap().parse::<Rat>().unwrap();
     v["result"][3] = serde_json::Value::String(c.add(&Rat::one()).to_string());
@@ -88,11 +94,19 @@ fn a_changed_coefficient_is_rejected() {
     );
     let (_, out) = check("coefficient.json", &q);
     assert!(out.contains("FAILED conclusion: cites claim 'R6.elimination', which does not check"));
-    let (code, out, _) = kamnf(&["check", dir().join("coefficient.json").to_str().unwrap(), "--format", "json"]);
+    let (code, out, _) = kamnf(&[
+        "check",
+        dir().join("coefficient.json").to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
     assert_eq!(code, 1);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["holds"], false);
-    assert_eq!(v["failures"][0]["what"], "claim R6.elimination (elimination)");
+    assert_eq!(
+        v["failures"][0]["what"],
+        "claim R6.elimination (elimination)"
+    );
 }
 
 #[test]
@@ -125,7 +139,11 @@ fn a_conclusion_citing_a_nonzero_root_count_is_rejected() {
     )
     .unwrap();
     assert_eq!(n, 1);
-    q.claims.push(Claim::new("extra.roots", "f1 - 2 has one root in f1 > 1", ev));
+    q.claims.push(Claim::new(
+        "extra.roots",
+        "f1 - 2 has one root in f1 > 1",
+        ev,
+    ));
     for c in &mut q.conclusion.arguments[0].cites {
         if c.claim == "R6.roots" {
             c.claim = "extra.roots".into();
@@ -175,7 +193,10 @@ fn files_that_are_not_proofs_exit_2() {
     let other = d.join("other.json");
     std::fs::write(&other, "{\"claims\": [], \"order\": 4}\n").unwrap();
     let err = assert_one_line_error(&["check", other.to_str().unwrap()]);
-    assert!(err.contains("not a proof: not a proof object (missing field `conclusion`"), "{err}");
+    assert!(
+        err.contains("not a proof: not a proof object (missing field `conclusion`"),
+        "{err}"
+    );
     let text = d.join("text.json");
     std::fs::write(&text, "D4 and D6 never vanish together\n").unwrap();
     let err = assert_one_line_error(&["check", text.to_str().unwrap()]);

@@ -98,7 +98,10 @@ fn proof_writes_the_whole_object_the_same_bytes_and_the_output_is_unchanged() {
     let with_a = kamnf(&["twist", "--order", "3", "--proof", a.to_str().unwrap()]);
     let with_b = kamnf(&["twist", "--order", "3", "--proof", b.to_str().unwrap()]);
     assert_eq!(with_a.status.code(), Some(0));
-    assert_eq!(plain.stdout, with_a.stdout, "--proof changes nothing on stdout");
+    assert_eq!(
+        plain.stdout, with_a.stdout,
+        "--proof changes nothing on stdout"
+    );
     let (ba, bb) = (std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
     assert_eq!(ba, bb, "deterministic bytes");
     assert!(with_b.stdout == plain.stdout);
@@ -115,9 +118,18 @@ fn proof_writes_the_whole_object_the_same_bytes_and_the_output_is_unchanged() {
     let statement = v["conclusion"]["statement"].as_str().unwrap();
     assert!(text.ends_with(&format!("\n{statement}\n")));
     // an unwritable path: one line, exit 2
-    let out = kamnf(&["twist", "--order", "3", "--proof", "/nonexistent-dir/p.json"]);
+    let out = kamnf(&[
+        "twist",
+        "--order",
+        "3",
+        "--proof",
+        "/nonexistent-dir/p.json",
+    ]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8(out.stderr).unwrap();
-    assert!(err.starts_with("kamnf: cannot write the proof to /nonexistent-dir/p.json"), "{err}");
+    assert!(
+        err.starts_with("kamnf: cannot write the proof to /nonexistent-dir/p.json"),
+        "{err}"
+    );
     assert_eq!(err.lines().count(), 1);
 }

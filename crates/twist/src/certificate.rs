@@ -300,7 +300,11 @@ impl Conclusion {
             Some(p) => {
                 let printed = claim_ids(p, |w| matches!(w, Shows::PrintedGcd { .. }));
                 let full = claim_ids(p, |w| matches!(w, Shows::EliminantGcd { .. }));
-                let gcds: Vec<String> = printed.iter().chain(&full).map(|i| format!("{i}*")).collect();
+                let gcds: Vec<String> = printed
+                    .iter()
+                    .chain(&full)
+                    .map(|i| format!("{i}*"))
+                    .collect();
                 let how_many = p.determinants.len().saturating_sub(1);
                 s.push_str(&format!(
                     " The paper's route ({}; gcd of the {} printed numerators, claims {}) is verified too, and its printed numerators agree exactly with the engine ({}).",

@@ -71,7 +71,10 @@ pub fn check_ids(proof: &Proof) -> Result<(), Error> {
     let mut ids: Vec<&str> = proof.claims.iter().map(|c| c.id.as_str()).collect();
     ids.sort_unstable();
     match ids.windows(2).find(|w| w[0] == w[1]) {
-        Some(w) => Err(Error::Evidence(format!("two claims have the id '{}'", w[0]))),
+        Some(w) => Err(Error::Evidence(format!(
+            "two claims have the id '{}'",
+            w[0]
+        ))),
         None => Ok(()),
     }
 }
@@ -565,8 +568,7 @@ fn no_root_in_region(f: &UPoly) -> bool {
         Some(0) => true,
         Some(1) => {
             let c = f.coeffs();
-            c[1].inv()
-                .is_some_and(|i| c[0].neg().mul(&i) <= Rat::one())
+            c[1].inv().is_some_and(|i| c[0].neg().mul(&i) <= Rat::one())
         }
         _ => false,
     }
@@ -674,7 +676,11 @@ fn check_argument(
     }
     let omegas = match cited.definition(4) {
         Some(Evidence::Substitution { omega1, omega2, .. }) => (omega1, omega2),
-        _ => return Err(format!("the argument about [{name}] has no definition of D4")),
+        _ => {
+            return Err(format!(
+                "the argument about [{name}] has no definition of D4"
+            ))
+        }
     };
     for (c, e) in &cited.list {
         let id = &c.claim;
@@ -727,13 +733,22 @@ fn check_argument(
                     return bad(&format!("does not substitute into all of D{n} at f2 = 1"));
                 }
             }
-            (Shows::PrintedNumerator { n }, Evidence::Product { poly, unit, factors }) => {
+            (
+                Shows::PrintedNumerator { n },
+                Evidence::Product {
+                    poly,
+                    unit,
+                    factors,
+                },
+            ) => {
                 if cited.eliminant(*n) != Some(poly) {
                     return bad(&format!("is not about R{n}"));
                 }
                 let rest = &factors[..factors.len().saturating_sub(1)];
                 if unit.is_zero() || rest.iter().any(|(f, _)| !no_root_in_region(f)) {
-                    return bad("has a factor besides the printed numerator that may vanish on f1 > 1");
+                    return bad(
+                        "has a factor besides the printed numerator that may vanish on f1 > 1",
+                    );
                 }
             }
             (Shows::EliminantGcd { of }, Evidence::Gcd { a: x, b: y, .. })
@@ -750,7 +765,11 @@ fn check_argument(
                 if !of_ok || get(of[0]) != Some(x) || get(of[1]) != Some(y) {
                     return bad(&format!(
                         "is not the gcd of the {} of {}",
-                        if printed { "printed numerators" } else { "eliminants" },
+                        if printed {
+                            "printed numerators"
+                        } else {
+                            "eliminants"
+                        },
                         dets(of)
                     ));
                 }
@@ -778,7 +797,10 @@ fn check_argument(
                     ));
                 }
                 if (lo, hi) != (&region.0, &region.1) {
-                    return bad(&format!("counts roots on {}, not on f1 > 1", interval(lo, hi)));
+                    return bad(&format!(
+                        "counts roots on {}, not on f1 > 1",
+                        interval(lo, hi)
+                    ));
                 }
                 let wanted = match subject {
                     Subject::Eliminant(_) if !establishes => *count > 0,
@@ -795,7 +817,9 @@ fn check_argument(
                     ));
                 }
                 if cited.subject(subject) != Some(poly) {
-                    return bad(&format!("is not about {subject:?} of the other cited claims"));
+                    return bad(&format!(
+                        "is not about {subject:?} of the other cited claims"
+                    ));
                 }
             }
             _ => return bad("is of the wrong kind"),

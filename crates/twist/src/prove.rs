@@ -2,12 +2,14 @@
 //! the paper's argument claim by claim, made precise, plus the stronger certificates (Sturm
 //! counts on the physical region f1 > f2 > 0, modular gcds, what D10, D12 add).
 
-use crate::certificate::{Argument, Citation, Claim, Conclusion, Evidence, Proof, Route, Shows, Subject};
-use crate::error::{Error, Result};
+use crate::certificate::{
+    Argument, Citation, Claim, Conclusion, Evidence, Proof, Route, Shows, Subject,
+};
 use crate::determinants::{
     at_f2_one, common_denominator, determinants, homogeneous_degree, numerator_and_den, Determinant,
 };
 use crate::elimination::{eliminate, linear_factors, show_factored, split_linear_factors};
+use crate::error::{Error, Result};
 use crate::paper;
 use kamnf_birkhoff::NormalForm;
 use kamnf_poly::sturm::{count_roots, Bound, SturmSequence};
@@ -479,7 +481,10 @@ fn setup(mu_degrees: &[(u32, usize)], ns: &[u32], lo: &Bound, hi: &Bound) -> Vec
             .map_or(0, |(_, d)| *d);
         out.push(cite(format!("D{n}.definition"), Shows::Definition { n }));
         out.push(cite(format!("D{n}.homogeneous"), Shows::Homogeneous { n }));
-        out.push(cite(format!("D{n}.f2=1"), Shows::Restriction { n, mu_degree }));
+        out.push(cite(
+            format!("D{n}.f2=1"),
+            Shows::Restriction { n, mu_degree },
+        ));
     }
     out.push(cite(
         "D4.mu_coefficient.roots".into(),

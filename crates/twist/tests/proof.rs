@@ -182,7 +182,10 @@ fn order_5_d10_adds_no_new_information_on_the_region() {
     }
     q.conclusion.arguments.insert(2, a.clone());
     rederive(&mut q);
-    assert!(q.conclusion.statement.contains("[D6, D8, D10] alone suffices"));
+    assert!(q
+        .conclusion
+        .statement
+        .contains("[D6, D8, D10] alone suffices"));
     assert_eq!(
         conclusion_error(&q),
         "claim 'R10.roots' counts 1 root(s) on (1, +inf), not the 0 on (1, +inf) cited"
@@ -262,7 +265,11 @@ fn a_conclusion_its_claims_do_not_carry_is_rejected() {
     let p = proof4();
     // a claim's evidence changed: the argument rests on a claim that does not check
     let mut q = p.clone();
-    let i = q.claims.iter().position(|c| c.id == "R6.elimination").unwrap();
+    let i = q
+        .claims
+        .iter()
+        .position(|c| c.id == "R6.elimination")
+        .unwrap();
     if let Evidence::Elimination { result, .. } = &mut q.claims[i].evidence {
         *result = result.add(&UPoly::one());
     }
@@ -275,14 +282,21 @@ fn a_conclusion_its_claims_do_not_carry_is_rejected() {
     let i = q.claims.iter().position(|c| c.id == "R6.roots").unwrap();
     q.claims[i].links[0].source_field = "c1".into();
     assert!(check(&q)[i].1.is_err());
-    assert_eq!(conclusion_error(&q), "cites claim 'R6.roots', which does not check");
+    assert_eq!(
+        conclusion_error(&q),
+        "cites claim 'R6.roots', which does not check"
+    );
     // citing a (verified) claim whose root count is not 0: (f1 - 2) has one root in f1 > 1
     let mut q = p.clone();
-    let (ev, n) =
-        root_count_evidence(&UPoly::from_ints(&[-2, 1]), Bound::Open(Rat::one()), Bound::PosInf)
-            .unwrap();
+    let (ev, n) = root_count_evidence(
+        &UPoly::from_ints(&[-2, 1]),
+        Bound::Open(Rat::one()),
+        Bound::PosInf,
+    )
+    .unwrap();
     assert_eq!(n, 1);
-    q.claims.push(Claim::new("extra.roots", "f1 - 2 has a root in f1 > 1", ev));
+    q.claims
+        .push(Claim::new("extra.roots", "f1 - 2 has a root in f1 > 1", ev));
     for c in &mut pair6(&mut q).cites {
         if c.claim == "R6.roots" {
             c.claim = "extra.roots".into();
@@ -292,7 +306,10 @@ fn a_conclusion_its_claims_do_not_carry_is_rejected() {
         }
     }
     rederive(&mut q);
-    assert!(q.conclusion.statement.contains("claims D4.mu_coefficient.roots, R6.elimination, extra.roots"));
+    assert!(q
+        .conclusion
+        .statement
+        .contains("claims D4.mu_coefficient.roots, R6.elimination, extra.roots"));
     assert!(check(&q).iter().all(|(_, r)| r.is_ok()));
     assert_eq!(
         conclusion_error(&q),
@@ -328,7 +345,10 @@ fn a_conclusion_its_claims_do_not_carry_is_rejected() {
     let mut q = p.clone();
     pair6(&mut q).cites.last_mut().unwrap().claim = "R6.roots.gone".into();
     rederive(&mut q);
-    assert_eq!(conclusion_error(&q), "cites the missing claim 'R6.roots.gone'");
+    assert_eq!(
+        conclusion_error(&q),
+        "cites the missing claim 'R6.roots.gone'"
+    );
     // a needed claim left out (the elimination), statement re-derived
     let mut q = p.clone();
     pair6(&mut q).cites.retain(|c| c.claim != "R6.elimination");
@@ -336,13 +356,22 @@ fn a_conclusion_its_claims_do_not_carry_is_rejected() {
     assert!(conclusion_error(&q).contains("cites no elimination claim"));
     // the statement edited by hand
     let mut q = p.clone();
-    q.conclusion.statement = q.conclusion.statement.replace("D8 is not needed", "D6 is not needed");
-    assert_eq!(conclusion_error(&q), "the statement is not the one its data gives");
+    q.conclusion.statement = q
+        .conclusion
+        .statement
+        .replace("D8 is not needed", "D6 is not needed");
+    assert_eq!(
+        conclusion_error(&q),
+        "the statement is not the one its data gives"
+    );
     // "D6 is not needed" while D6 is used
     let mut q = p.clone();
     q.conclusion.not_needed = vec![6, 8];
     rederive(&mut q);
-    assert_eq!(conclusion_error(&q), "D6 is said not to be needed, but it is used");
+    assert_eq!(
+        conclusion_error(&q),
+        "D6 is said not to be needed, but it is used"
+    );
     // a pair whose eliminant has no root recorded as insufficient
     let mut q = p.clone();
     let a = q.conclusion.arguments.remove(1);
@@ -380,8 +409,12 @@ fn the_conclusion_follows_what_the_root_counts_found() {
     // nothing holds: nothing is concluded, and the checker refuses it
     let c = conclude(4, &mu, &[(6, 1), (8, 1)], Some((1, 1)));
     assert!(c.determinants.is_empty() && c.arguments.is_empty());
-    assert!(c.statement.starts_with("Not established: no argument shows that D4 .. D8 cannot all vanish"));
-    assert!(c.statement.contains("The paper's route through D8 is not established."));
+    assert!(c
+        .statement
+        .starts_with("Not established: no argument shows that D4 .. D8 cannot all vanish"));
+    assert!(c
+        .statement
+        .contains("The paper's route through D8 is not established."));
     let mut q = proof4().clone();
     q.conclusion = c;
     assert_eq!(conclusion_error(&q), "it establishes no twist condition");
@@ -394,6 +427,10 @@ fn stored_bytes_round_trip_and_non_proofs_are_refused() {
     assert_eq!(s, p.to_json());
     assert!(s.ends_with("}\n"));
     assert_eq!(&Proof::from_json(&s).unwrap(), p);
-    assert!(matches!(Proof::from_json("{not json"), Err(Error::NotAProof(m)) if m.starts_with("not JSON")));
-    assert!(matches!(Proof::from_json("{\"order\": 4}"), Err(Error::NotAProof(m)) if m.contains("missing field")));
+    assert!(
+        matches!(Proof::from_json("{not json"), Err(Error::NotAProof(m)) if m.starts_with("not JSON"))
+    );
+    assert!(
+        matches!(Proof::from_json("{\"order\": 4}"), Err(Error::NotAProof(m)) if m.contains("missing field"))
+    );
 }
