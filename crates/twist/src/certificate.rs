@@ -292,7 +292,7 @@ impl Conclusion {
             }
             _ => s.push_str(&format!(
                 "Not established: no argument shows that D4 .. D{} cannot all vanish on f1 > f2 > 0, so the twist condition is not proved.",
-                2 * order
+                2 * u64::from(order)
             )),
         }
         let paper = self.arguments.iter().find(|a| a.route == Route::Paper);

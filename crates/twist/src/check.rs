@@ -590,7 +590,9 @@ fn check_argument(
     let name = dets(ds);
     let ok_dets = ds.first() == Some(&4)
         && ds.windows(2).all(|w| w[0] < w[1])
-        && ds.iter().all(|n| n % 2 == 0 && *n <= 2 * proof.order);
+        && ds
+            .iter()
+            .all(|n| n % 2 == 0 && u64::from(*n) <= 2 * u64::from(proof.order));
     let ok_shape = match a.route {
         Route::Pair => ds.len() == 2,
         Route::Paper => ds.len() == 3 && establishes,
@@ -697,8 +699,9 @@ fn check_argument(
                 }
                 let degree = n / 2;
                 if h.is_zero()
-                    || h.terms()
-                        .any(|(x, _)| x.len() != 5 || x[3] + x[4] != degree)
+                    || h.terms().any(|(x, _)| {
+                        x.len() != 5 || u64::from(x[3]) + u64::from(x[4]) != u64::from(degree)
+                    })
                 {
                     return bad(&format!(
                         "is not about H{n} (not homogeneous of degree {degree} in w1, w2)"

@@ -434,3 +434,22 @@ fn stored_bytes_round_trip_and_non_proofs_are_refused() {
         matches!(Proof::from_json("{\"order\": 4}"), Err(Error::NotAProof(m)) if m.contains("missing field"))
     );
 }
+
+#[test]
+fn hostile_numbers_are_refused_not_panics() {
+    let c = conclude(u32::MAX, &[], &[], None);
+    assert!(c.statement.contains("D4 .. D8589934590 cannot all vanish"));
+    let mut q = proof4().clone();
+    q.order = u32::MAX;
+    q.conclusion = c;
+    assert_eq!(conclusion_error(&q), "it establishes no twist condition");
+    let mut q = proof4().clone();
+    let i = q.claims.iter().position(|c| c.id == "R6.factored").unwrap();
+    if let Evidence::Product { factors, .. } = &mut q.claims[i].evidence {
+        factors[0].1 = u32::MAX;
+    }
+    assert_eq!(
+        check_evidence(&q.claims[i].evidence),
+        Err(Error::Evidence("a product of too high a degree".into()))
+    );
+}
