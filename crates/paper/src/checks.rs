@@ -190,14 +190,21 @@ pub fn step_3(_: &Derivation) -> Result<Outcome, Error> {
 pub fn step_4(d: &Derivation) -> Result<Outcome, Error> {
     let nf = d.need_normal_form(STEP_4)?;
     let t = kamnf_twist::prove::prove_from(nf).map_err(|e| Error::Computation(e.to_string()))?;
-    let v = kamnf_twist::check::check(&t.proof);
-    let good = v.iter().filter(|(_, r)| r.is_ok()).count();
+    let report = kamnf_twist::check::verify(&t.proof);
+    let good = report.claims.iter().filter(|(_, r)| r.is_ok()).count();
+    let mut detail = format!(
+        "{good} of {} claims verified by the independent checker",
+        report.claims.len()
+    );
+    // the conclusion is held to its claims too
+    if let Err(e) = report.ids.as_ref().and(report.conclusion.as_ref()) {
+        detail.push_str(&format!("; the conclusion does not follow: {e}"));
+    }
+    let ok = report.holds();
+    let v = report.claims;
     Ok(Outcome {
-        ok: good == v.len(),
-        detail: format!(
-            "{good} of {} claims verified by the independent checker",
-            v.len()
-        ),
+        ok,
+        detail,
         derived: Some(Derived::Twist(Box::new(t), v)),
     })
 }
