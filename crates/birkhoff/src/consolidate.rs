@@ -216,7 +216,7 @@ fn to_param_with(
     exps: impl Fn(i64, i64, i64) -> (i64, i64),
     out_vars: &Arc<Vars>,
 ) -> Result<Vec<MPoly<Param>>, Error> {
-    let space = ParamSpace::standard();
+    let space = crate::scalar::paper_space();
     let pv = space.vars().clone();
     let x = |i| MPoly::<Int>::var(&pv, i);
     let (ff, gg) = (x(0) + x(1), x(0) - x(1));

@@ -183,7 +183,7 @@ fn lookup(
 
 /// The printed H_{2k} as a polynomial, with "1<->2" expanded.
 pub fn read_printed(ph: &PrintedH) -> Result<Reading, Error> {
-    let space = ParamSpace::standard();
+    let space = crate::scalar::paper_space();
     let wv = w_vars();
     let mut decisions = Vec::new();
     let pre = parse_param(&space, ph.prefactor)?;
@@ -219,7 +219,7 @@ pub fn read_printed(ph: &PrintedH) -> Result<Reading, Error> {
 /// computed one; confirms each engine value by the complex Birkhoff route at a rational point.
 pub fn normal_form_errata(nf: &NormalForm<Param>) -> Result<Vec<Erratum>, Error> {
     let mut out = Vec::new();
-    let space = ParamSpace::standard();
+    let space = crate::scalar::paper_space();
     // the second route, at one rational point, for the confirmations
     let point = [
         Rat::from(3),
@@ -307,7 +307,7 @@ pub fn normal_form_errata(nf: &NormalForm<Param>) -> Result<Vec<Erratum>, Error>
                 out.push(Erratum {
                     item,
                     printed: ph.prefactor.into(),
-                    computed: parse_param(&ParamSpace::standard(), ph.prefactor)?.neg().show(Style::Cas),
+                    computed: parse_param(&crate::scalar::paper_space(), ph.prefactor)?.neg().show(Style::Cas),
                     kind: "sign".into(),
                     explanation: format!(
                         "The prefactor of H{} has the wrong sign: with it negated (and the w1/w2 labels exchanged as \

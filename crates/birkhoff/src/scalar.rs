@@ -1,7 +1,7 @@
 //! The coefficients a normal form can be computed over: symbolic [`Param`] or a rational
 //! point ([`Rat`]). Both divide exactly, by the frequencies and by integers.
 
-use kamnf_poly::{Error, Field, Param, ParamSpace, Rat, Ring, Show};
+use kamnf_poly::{Error, Field, MPoly, Param, ParamSpace, Rat, Ring, Show, Vars};
 use std::sync::Arc;
 
 /// A coefficient ring with the exact divisions the normal form needs.
@@ -37,10 +37,19 @@ pub struct Params<S> {
     pub mu: S,
 }
 
+/// The paper's parameter space: f1, f2, mu, with the frequency combinations f1 + f2 and
+/// f1 - f2 as the only allowed denominators (the normal form divides by nothing else).
+pub fn paper_space() -> Arc<ParamSpace> {
+    let vars = Vars::new(&["f1", "f2", "mu"]).expect("valid names");
+    let f1 = MPoly::<Rat>::var(&vars, 0);
+    let f2 = MPoly::<Rat>::var(&vars, 1);
+    ParamSpace::new(&["f1", "f2", "mu"], vec![&f1 + &f2, &f1 - &f2]).expect("valid factors")
+}
+
 impl Params<Param> {
     /// f1, f2, mu as symbols, with f1+f2 and f1-f2 the only allowed denominators.
     pub fn symbolic() -> Params<Param> {
-        let s: Arc<ParamSpace> = ParamSpace::standard();
+        let s: Arc<ParamSpace> = paper_space();
         Params {
             f1: s.param("f1").expect("f1"),
             f2: s.param("f2").expect("f2"),

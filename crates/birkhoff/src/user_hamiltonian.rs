@@ -253,6 +253,7 @@ fn rat_bits(r: &Rat) -> u64 {
 }
 
 impl Target for Truncated {
+    type Error = Error;
     fn number(&self, r: Rat) -> Self {
         self.with(MPoly::constant(self.p.vars(), r), false, false)
     }

@@ -54,7 +54,7 @@ fn printed_d4_d6_d8_are_the_engines() {
     use kamnf_birkhoff::paper::{twist_determinant, PRINTED_D};
     use kamnf_poly::{parse::parse_param, ParamSpace};
     let nf = symbolic(4).unwrap();
-    let s = ParamSpace::standard();
+    let s = kamnf_birkhoff::scalar::paper_space();
     for (k, printed) in PRINTED_D {
         let d = twist_determinant(&nf.h[*k], &nf.omega1, &nf.omega2).unwrap();
         assert_eq!(d, parse_param(&s, printed).unwrap(), "D{}", 2 * k);

@@ -92,7 +92,7 @@ fn grade8_data(g: &mut Lcg) -> Vec<([u32; 4], Coeff)> {
 
 /// The factor over the parameter ring.
 fn grade8_param(v: &Arc<Vars>, s: &Arc<ParamSpace>, data: &[([u32; 4], Coeff)]) -> MPoly<Param> {
-    let p = ["f1", "f2", "mu"].map(|n| s.param(n).expect("standard parameter"));
+    let p = ["f1", "f2", "mu"].map(|n| s.param(n).expect("a parameter of the space"));
     let terms = data.iter().map(|(e, c)| {
         // start in the space, so that a constant coefficient can still be divided
         let mut x = Param::from_poly(s, MPoly::zero(s.vars()));
@@ -139,7 +139,12 @@ fn grade8_numerator(v7: &Arc<Vars>, data: &[([u32; 4], Coeff)]) -> (MPoly<Rat>, 
 
 fn bench_param(c: &mut Criterion) {
     let v = vars4();
-    let s = ParamSpace::standard();
+    // the space of the FLINT peer: f1, f2, mu over powers of f1 + f2 and f1 - f2
+    let s = {
+        let w = Vars::new(&["f1", "f2", "mu"]).expect("valid names");
+        let (f1, f2) = (MPoly::<Rat>::var(&w, 0), MPoly::<Rat>::var(&w, 1));
+        ParamSpace::new(&["f1", "f2", "mu"], vec![&f1 + &f2, &f1 - &f2]).expect("valid factors")
+    };
     let mut g = Lcg(42);
     let (da, db) = (grade8_data(&mut g), grade8_data(&mut g));
     let (a, b) = (grade8_param(&v, &s, &da), grade8_param(&v, &s, &db));

@@ -42,50 +42,36 @@ pub use ring::{Field, Ring, ToF64};
 pub use upoly::UPoly;
 
 /// What can go wrong with input that reaches this crate.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum Error {
     /// A string that does not parse; the message says what was expected.
+    #[error("parse error: {0}")]
     Parse(String),
     /// A variable or parameter name that the ring does not have: (name, known names).
+    #[error("unknown variable '{0}' (known: {1})")]
     UnknownVariable(String, String),
+    /// `name(...)` read into a ring that has no function of that name.
+    #[error("unknown function '{0}': this input has no functions")]
+    UnknownFunction(String),
     /// A name that is not an identifier, or a repeated one.
+    #[error("bad variable name '{0}'")]
     BadName(String),
     /// More variables than a packed monomial holds.
+    #[error("{0} variables: a polynomial here has at most {max}", max = mpoly::MAX_VARS)]
     TooManyVariables(usize),
     /// An exponent past the largest the layout holds.
+    #[error("exponent too large: at most {0} here")]
     ExponentOverflow(u32),
     /// A point or substitution with the wrong number of entries: (given, expected).
+    #[error("{0} values given where {1} are needed")]
     Arity(usize, usize),
     /// A division by something that is not a product of designated factors.
+    #[error("cannot divide by {0}: not a product of designated factors")]
     NotDesignated(String),
     /// Division by zero, or a denominator that vanishes at a point.
+    #[error("division by zero: {0}")]
     DivisionByZero(String),
+    /// Polynomials over different variable lists combined (see `MPoly::try_add`).
+    #[error("variables differ: ({0}) against ({1})")]
+    VariablesDiffer(String, String),
 }
-
-impl std::fmt::Display for Error {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Error::Parse(m) => write!(f, "parse error: {m}"),
-            Error::UnknownVariable(n, known) => {
-                write!(f, "unknown variable '{n}' (known: {known})")
-            }
-            Error::BadName(n) => write!(f, "bad variable name '{n}'"),
-            Error::TooManyVariables(n) => {
-                write!(
-                    f,
-                    "{n} variables: a polynomial here has at most {}",
-                    mpoly::MAX_VARS
-                )
-            }
-            Error::ExponentOverflow(m) => write!(f, "exponent too large: at most {m} here"),
-            Error::Arity(g, e) => write!(f, "{g} values given where {e} are needed"),
-            Error::NotDesignated(m) => write!(
-                f,
-                "cannot divide by {m}: not a product of designated factors"
-            ),
-            Error::DivisionByZero(m) => write!(f, "division by zero: {m}"),
-        }
-    }
-}
-
-impl std::error::Error for Error {}

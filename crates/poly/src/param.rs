@@ -2,7 +2,7 @@
 //! powers of a few designated factors.
 //!
 //! A normal form with symbolic parameters only ever divides by a handful of known quantities
-//! (here the frequency combinations f1+f2 and f1-f2). Keeping those as the only allowed
+//! (for a normal form, combinations of the frequencies such as a1+a2 and a1-a2). Keeping those as the only allowed
 //! denominators keeps every coefficient exact and canonical without multivariate gcd: after each
 //! operation a designated factor is cancelled as long as it divides the numerator.
 
@@ -40,13 +40,6 @@ impl ParamSpace {
         }
         Ok(Arc::new(ParamSpace { vars, factors: fs }))
     }
-    /// The paper's parameters f1, f2, mu with designated factors f1+f2 and f1-f2.
-    pub fn standard() -> Arc<ParamSpace> {
-        let vars = Vars::new(&["f1", "f2", "mu"]).expect("valid names");
-        let f1 = MPoly::<Rat>::var(&vars, 0);
-        let f2 = MPoly::<Rat>::var(&vars, 1);
-        ParamSpace::new(&["f1", "f2", "mu"], vec![&f1 + &f2, &f1 - &f2]).expect("valid factors")
-    }
     pub fn vars(&self) -> &Arc<Vars> {
         &self.vars
     }
@@ -67,11 +60,13 @@ impl ParamSpace {
 /// `num`. A value without a space is a plain rational, usable with any space.
 ///
 /// ```
-/// use kamnf_poly::{ParamSpace, Ring};
-/// let s = ParamSpace::standard();
-/// let (f1, f2) = (s.param("f1").unwrap(), s.param("f2").unwrap());
-/// let x = f1.mul(&f1).sub(&f2.mul(&f2)).div_factor(1, 2); // (f1^2-f2^2)/(f1-f2)^2
-/// assert_eq!(x.to_string(), "(f1 + f2)/(f1 - f2)");
+/// use kamnf_poly::{MPoly, ParamSpace, Rat, Ring, Vars};
+/// let v = Vars::new(&["a1", "a2", "nu"]).unwrap();
+/// let (x, y) = (MPoly::<Rat>::var(&v, 0), MPoly::<Rat>::var(&v, 1));
+/// let s = ParamSpace::new(&["a1", "a2", "nu"], vec![&x + &y, &x - &y]).unwrap();
+/// let (a1, a2) = (s.param("a1").unwrap(), s.param("a2").unwrap());
+/// let x = a1.mul(&a1).sub(&a2.mul(&a2)).div_factor(1, 2); // (a1^2-a2^2)/(a1-a2)^2
+/// assert_eq!(x.to_string(), "(a1 + a2)/(a1 - a2)");
 /// ```
 #[derive(Clone, Debug)]
 pub struct Param {
@@ -435,22 +430,32 @@ impl Ring for Param {
 
 crate::ring_ops!(Param);
 
+/// Parameters a1, a2, nu with designated factors a1 + a2 and a1 - a2: the shape of a
+/// two-frequency normal form, for the tests of this crate.
+#[cfg(test)]
+pub(crate) fn test_space() -> Arc<ParamSpace> {
+    let vars = Vars::new(&["a1", "a2", "nu"]).expect("valid names");
+    let a1 = MPoly::<Rat>::var(&vars, 0);
+    let a2 = MPoly::<Rat>::var(&vars, 1);
+    ParamSpace::new(&["a1", "a2", "nu"], vec![&a1 + &a2, &a1 - &a2]).expect("valid factors")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn s() -> Arc<ParamSpace> {
-        ParamSpace::standard()
+        test_space()
     }
 
     #[test]
     fn factors_cancel_after_operations() {
         let s = s();
-        let (f1, f2) = (s.param("f1").unwrap(), s.param("f2").unwrap());
-        let a = f1.clone().div_factor(0, 1); // f1/(f1+f2)
-        let b = f2.clone().div_factor(0, 1); // f2/(f1+f2)
+        let (a1, a2) = (s.param("a1").unwrap(), s.param("a2").unwrap());
+        let a = a1.clone().div_factor(0, 1); // a1/(a1+a2)
+        let b = a2.clone().div_factor(0, 1); // a2/(a1+a2)
         assert_eq!(a.add(&b), Param::one());
-        let c = f1.sub(&f2).div_factor(1, 3);
+        let c = a1.sub(&a2).div_factor(1, 3);
         assert_eq!(c.denom_exps(), &[0, 2]);
         assert_eq!(c.mul(&s.factor(1)).mul(&s.factor(1)), Param::one());
     }
@@ -458,17 +463,17 @@ mod tests {
     #[test]
     fn division_only_by_designated_products() {
         let s = s();
-        let (f1, f2, mu) = (
-            s.param("f1").unwrap(),
-            s.param("f2").unwrap(),
-            s.param("mu").unwrap(),
+        let (a1, a2, nu) = (
+            s.param("a1").unwrap(),
+            s.param("a2").unwrap(),
+            s.param("nu").unwrap(),
         );
-        let d = f1.add(&f2).mul(&f1.sub(&f2)).mul(&Param::from_i64(-3));
-        let q = mu.div(&d).unwrap();
-        assert_eq!(q.mul(&d), mu);
-        assert!(matches!(mu.div(&f1), Err(Error::NotDesignated(_))));
+        let d = a1.add(&a2).mul(&a1.sub(&a2)).mul(&Param::from_i64(-3));
+        let q = nu.div(&d).unwrap();
+        assert_eq!(q.mul(&d), nu);
+        assert!(matches!(nu.div(&a1), Err(Error::NotDesignated(_))));
         assert!(matches!(
-            mu.div(&Param::zero()),
+            nu.div(&Param::zero()),
             Err(Error::DivisionByZero(_))
         ));
     }
@@ -476,8 +481,8 @@ mod tests {
     #[test]
     fn evaluation_and_vanishing_denominators() {
         let s = s();
-        let f1 = s.param("f1").unwrap();
-        let x = f1.div_factor(1, 2);
+        let a1 = s.param("a1").unwrap();
+        let x = a1.div_factor(1, 2);
         let v = x.eval(&[Rat::from(3), Rat::from(1), Rat::from(0)]).unwrap();
         assert_eq!(v, "3/4".parse().unwrap());
         assert!(matches!(
@@ -488,32 +493,32 @@ mod tests {
     }
 
     #[test]
-    fn factored_display_in_the_papers_style() {
+    fn factored_display() {
         let s = s();
-        let (f1, f2, mu) = (
-            s.param("f1").unwrap(),
-            s.param("f2").unwrap(),
-            s.param("mu").unwrap(),
+        let (a1, a2, nu) = (
+            s.param("a1").unwrap(),
+            s.param("a2").unwrap(),
+            s.param("nu").unwrap(),
         );
         let p = s
             .factor(0)
             .pow(5)
             .mul(&s.factor(1).pow(2))
             .mul(&Param::from_i64(128))
-            .mul(&mu.sub(&f1.mul(&f2)));
-        // mu - f1*f2 = -(f1*f2 - mu): the primitive part leads with a positive coefficient
+            .mul(&nu.sub(&a1.mul(&a2)));
+        // nu - a1*a2 = -(a1*a2 - nu): the primitive part leads with a positive coefficient
         assert_eq!(
             p.show(Style::Text),
-            "-128*(f1 + f2)^5*(f1 - f2)^2*(f1*f2 - mu)"
+            "-128*(a1 + a2)^5*(a1 - a2)^2*(a1*a2 - nu)"
         );
         let q = p.neg().div_factor(1, 4);
         assert_eq!(
             q.show(Style::Text),
-            "128*(f1 + f2)^5*(f1*f2 - mu)/(f1 - f2)^2"
+            "128*(a1 + a2)^5*(a1*a2 - nu)/(a1 - a2)^2"
         );
         assert_eq!(
             q.show(Style::Latex),
-            "\\frac{128 (f_{1} + f_{2})^{5} (f_{1} f_{2} - \\mu)}{(f_{1} - f_{2})^{2}}"
+            "\\frac{128 (a_{1} + a_{2})^{5} (a_{1} a_{2} - \\nu)}{(a_{1} - a_{2})^{2}}"
         );
         assert_eq!(
             Param::from_rat("-3/4".parse().unwrap()).show(Style::Text),
@@ -523,7 +528,7 @@ mod tests {
 }
 
 /// Serialized with its parameter space, so that it reads back on its own:
-/// `{"params": [...], "factors": ["f1 + f2", ...], "numerator": <MPoly>, "denominator": [e, ...]}`.
+/// `{"params": [...], "factors": ["a1 + a2", ...], "numerator": <MPoly>, "denominator": [e, ...]}`.
 impl serde::Serialize for Param {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
@@ -586,11 +591,11 @@ mod serde_tests {
 
     #[test]
     fn json_round_trip_keeps_value_and_space() {
-        let s = ParamSpace::standard();
+        let s = test_space();
         let p = s
-            .param("mu")
+            .param("nu")
             .unwrap()
-            .sub(&s.param("f1").unwrap())
+            .sub(&s.param("a1").unwrap())
             .div_factor(1, 3)
             .mul(&Param::from_i64(7));
         let j = serde_json::to_string(&p).unwrap();

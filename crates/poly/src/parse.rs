@@ -1,9 +1,11 @@
-//! Reading expressions back: the CAS form that every `to_cas` writes, and the notation users
-//! type (`3/2*f1^2*mu - 4*(f1 + f2)^3`, `0.5`, `-f2/(f1-f2)^2`).
+//! The one expression reader of kamnf: the CAS form that every `to_cas` writes, and the
+//! notation users type (`3/2*a1^2*nu - 4*(a1 + a2)^3`, `0.5`, `2.5E+4`, `sqrt(5)/2`).
 //!
 //! Grammar: `expr = term (('+'|'-') term)*`, `term = unary (('*'|'/') unary)*`,
 //! `unary = ('-'|'+') unary | power`, `power = atom ('^' integer)?`,
-//! `atom = number | name | '(' expr ')'`. Numbers are integers or exact decimals.
+//! `atom = number | name '(' expr ')' | name | '(' expr ')'`. Numbers are integers, decimals
+//! and scientific notation (`1e-3`), all read exactly as rationals; what a name or a
+//! function call means is up to the [`Target`] the expression is read into.
 
 use crate::mpoly::{MPoly, Vars};
 use crate::param::{Param, ParamSpace};
@@ -12,24 +14,45 @@ use crate::ring::{Field, Ring};
 use crate::Error;
 use std::sync::Arc;
 
-/// What an expression can be read into.
+/// What an expression can be read into: exact polynomials here, floating-point numbers in
+/// crates that have their own precision (a target of its own error type, so that a
+/// failure of the target is not mistaken for a syntax error of this crate).
 pub trait Target: Sized + Clone {
+    /// The target's failures; the reader's own (syntax, nesting) convert into it.
+    type Error: From<Error>;
     fn number(&self, r: Rat) -> Self;
-    fn name(&self, n: &str) -> Result<Self, Error>;
+    /// A literal as typed (`0.1`, `2.5E+4`) with its exact value: a floating-point target
+    /// may round the digits itself rather than the rational.
+    fn literal(&self, _text: &str, value: Rat) -> Result<Self, Self::Error> {
+        Ok(self.number(value))
+    }
+    fn name(&self, n: &str) -> Result<Self, Self::Error>;
+    /// `name(arg)`; no functions unless the target has some.
+    fn call(&self, name: &str, _arg: Self) -> Result<Self, Self::Error> {
+        Err(Error::UnknownFunction(name.into()).into())
+    }
     fn add(&self, o: &Self) -> Self;
     fn sub(&self, o: &Self) -> Self;
     fn mul(&self, o: &Self) -> Self;
-    fn div(&self, o: &Self) -> Result<Self, Error>;
+    fn div(&self, o: &Self) -> Result<Self, Self::Error>;
     fn pow(&self, e: u32) -> Self;
+    /// `-self` (a target with a signed zero keeps it apart from `0 - self`).
+    fn neg(&self) -> Self {
+        self.number(Rat::zero()).sub(self)
+    }
 }
 
-/// The deepest nesting of parentheses and unary signs read. The parser is recursive, and
-/// ten thousand levels would overflow the stack (an abort, not an error); a few hundred
-/// already come near it on a 2 MB thread in a debug build.
+/// The deepest nesting of parentheses, function calls and unary signs read. The parser is
+/// recursive, and ten thousand levels would overflow the stack (an abort, not an error); a
+/// few hundred already come near it on a 2 MB thread in a debug build.
 pub const MAX_NESTING: usize = 200;
 
+/// The largest power of ten a literal may carry (`1e10000`), as for `^`: past it the exact
+/// value alone is a number of tens of thousands of digits.
+pub const MAX_EXP10: u32 = 10_000;
+
 /// Parses `s` in the ring of `ctx` (any element of it: only its ring is used).
-pub fn parse<T: Target>(ctx: &T, s: &str) -> Result<T, Error> {
+pub fn parse<T: Target>(ctx: &T, s: &str) -> Result<T, T::Error> {
     let mut p = Parser {
         s: s.as_bytes(),
         i: 0,
@@ -40,7 +63,7 @@ pub fn parse<T: Target>(ctx: &T, s: &str) -> Result<T, Error> {
     let v = p.expr()?;
     p.ws();
     if p.i < p.s.len() {
-        return Err(p.err("unexpected character"));
+        return Err(p.err("unexpected character").into());
     }
     Ok(v)
 }
@@ -80,22 +103,54 @@ fn excerpt(src: &str, at: usize) -> String {
     )
 }
 
+/// The exact value of a literal `digits[.digits][(e|E)[+-]digits]`.
+fn literal_value(text: &str) -> Result<Rat, String> {
+    let (mant, exp) = match text.find(['e', 'E']) {
+        Some(k) => (&text[..k], Some(&text[k + 1..])),
+        None => (text, None),
+    };
+    if mant.bytes().filter(|&b| b == b'.').count() > 1 || mant == "." {
+        return Err("bad number".into());
+    }
+    let m: Rat = mant.parse().map_err(|_| "bad number".to_string())?;
+    let Some(exp) = exp else { return Ok(m) };
+    let digits = exp.strip_prefix(['+', '-']).unwrap_or(exp);
+    if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+        return Err("bad number: expected digits after the exponent's 'e'".into());
+    }
+    let e = match digits.parse::<u32>() {
+        Ok(e) if e <= MAX_EXP10 => e,
+        _ => return Err(format!("exponent of ten too large (at most {MAX_EXP10})")),
+    };
+    let p = Ring::pow(&Rat::from(10), e);
+    Ok(if exp.starts_with('-') {
+        Field::div(&m, &p).unwrap_or_else(Rat::zero)
+    } else {
+        Ring::mul(&m, &p)
+    })
+}
+
 struct Parser<'a, T> {
     s: &'a [u8],
     i: usize,
     ctx: &'a T,
     src: &'a str,
-    /// Levels of parentheses and unary signs open at `i`.
+    /// Levels of parentheses, calls and unary signs open at `i`.
     depth: usize,
 }
 
 impl<T: Target> Parser<'_, T> {
     /// Runs `f` one nesting level deeper, refusing to go past [`MAX_NESTING`].
-    fn nested(&mut self, f: impl FnOnce(&mut Self) -> Result<T, Error>) -> Result<T, Error> {
+    fn nested(
+        &mut self,
+        f: impl FnOnce(&mut Self) -> Result<T, T::Error>,
+    ) -> Result<T, T::Error> {
         if self.depth >= MAX_NESTING {
-            return Err(self.err(&format!(
-                "more than {MAX_NESTING} levels of parentheses and signs"
-            )));
+            return Err(self
+                .err(&format!(
+                    "more than {MAX_NESTING} levels of parentheses and signs"
+                ))
+                .into());
         }
         self.depth += 1;
         let v = f(self);
@@ -103,10 +158,13 @@ impl<T: Target> Parser<'_, T> {
         v
     }
     fn err(&self, what: &str) -> Error {
+        self.err_at(what, self.i)
+    }
+    fn err_at(&self, what: &str, at: usize) -> Error {
         Error::Parse(format!(
             "{what} at position {} of '{}'",
-            self.i + 1,
-            excerpt(self.src, self.i)
+            at + 1,
+            excerpt(self.src, at)
         ))
     }
     fn ws(&mut self) {
@@ -118,7 +176,7 @@ impl<T: Target> Parser<'_, T> {
         self.ws();
         self.s.get(self.i).copied()
     }
-    fn expr(&mut self) -> Result<T, Error> {
+    fn expr(&mut self) -> Result<T, T::Error> {
         let mut v = self.term()?;
         while let Some(c @ (b'+' | b'-')) = self.peek() {
             self.i += 1;
@@ -127,7 +185,7 @@ impl<T: Target> Parser<'_, T> {
         }
         Ok(v)
     }
-    fn term(&mut self) -> Result<T, Error> {
+    fn term(&mut self) -> Result<T, T::Error> {
         let mut v = self.unary()?;
         while let Some(c @ (b'*' | b'/')) = self.peek() {
             self.i += 1;
@@ -136,12 +194,12 @@ impl<T: Target> Parser<'_, T> {
         }
         Ok(v)
     }
-    fn unary(&mut self) -> Result<T, Error> {
+    fn unary(&mut self) -> Result<T, T::Error> {
         match self.peek() {
             Some(b'-') => {
                 self.i += 1;
                 let v = self.nested(|p| p.unary())?;
-                Ok(self.ctx.number(Rat::zero()).sub(&v))
+                Ok(v.neg())
             }
             Some(b'+') => {
                 self.i += 1;
@@ -150,7 +208,7 @@ impl<T: Target> Parser<'_, T> {
             _ => self.power(),
         }
     }
-    fn power(&mut self) -> Result<T, Error> {
+    fn power(&mut self) -> Result<T, T::Error> {
         let base = self.atom()?;
         if self.peek() == Some(b'^') {
             self.i += 1;
@@ -163,34 +221,45 @@ impl<T: Target> Parser<'_, T> {
                 .parse()
                 .map_err(|_| self.err("expected a non-negative integer exponent"))?;
             if e > 10_000 {
-                return Err(self.err("exponent too large"));
+                return Err(self.err("exponent too large").into());
             }
             return Ok(base.pow(e));
         }
         Ok(base)
     }
-    fn atom(&mut self) -> Result<T, Error> {
+    /// `(expr)`, the `(` not yet read.
+    fn parenthesised(&mut self) -> Result<T, T::Error> {
+        self.i += 1;
+        let v = self.nested(|p| p.expr())?;
+        if self.peek() != Some(b')') {
+            return Err(self.err("expected ')'").into());
+        }
+        self.i += 1;
+        Ok(v)
+    }
+    fn atom(&mut self) -> Result<T, T::Error> {
         match self.peek() {
-            Some(b'(') => {
-                self.i += 1;
-                let v = self.nested(|p| p.expr())?;
-                if self.peek() != Some(b')') {
-                    return Err(self.err("expected ')'"));
-                }
-                self.i += 1;
-                Ok(v)
-            }
+            Some(b'(') => self.parenthesised(),
             Some(c) if c.is_ascii_digit() || c == b'.' => {
                 let start = self.i;
+                let digit = |s: &[u8], k: usize| s.get(k).is_some_and(u8::is_ascii_digit);
                 while self.i < self.s.len()
                     && (self.s[self.i].is_ascii_digit() || self.s[self.i] == b'.')
                 {
                     self.i += 1;
                 }
-                let r: Rat = self.src[start..self.i]
-                    .parse()
-                    .map_err(|_| self.err("bad number"))?;
-                Ok(self.ctx.number(r))
+                if matches!(self.s.get(self.i), Some(b'e' | b'E')) {
+                    self.i += 1;
+                    if matches!(self.s.get(self.i), Some(b'+' | b'-')) {
+                        self.i += 1;
+                    }
+                    while digit(self.s, self.i) {
+                        self.i += 1;
+                    }
+                }
+                let text = &self.src[start..self.i];
+                let r = literal_value(text).map_err(|m| self.err_at(&m, start))?;
+                self.ctx.literal(text, r)
             }
             Some(c) if c.is_ascii_alphabetic() => {
                 let start = self.i;
@@ -199,15 +268,21 @@ impl<T: Target> Parser<'_, T> {
                 {
                     self.i += 1;
                 }
-                self.ctx.name(&self.src[start..self.i])
+                let name = &self.src[start..self.i];
+                if self.peek() == Some(b'(') {
+                    let arg = self.parenthesised()?;
+                    return self.ctx.call(name, arg);
+                }
+                self.ctx.name(name)
             }
-            Some(_) => Err(self.err("unexpected character")),
-            None => Err(self.err("unexpected end")),
+            Some(_) => Err(self.err("unexpected character").into()),
+            None => Err(self.err("unexpected end").into()),
         }
     }
 }
 
 impl Target for MPoly<Rat> {
+    type Error = Error;
     fn number(&self, r: Rat) -> Self {
         MPoly::constant(self.vars(), r)
     }
@@ -241,6 +316,7 @@ impl Target for MPoly<Rat> {
 }
 
 impl Target for Param {
+    type Error = Error;
     fn number(&self, r: Rat) -> Self {
         Param::from_rat(r)
     }
@@ -302,8 +378,8 @@ mod tests {
         let v = Vars::new(&["x", "y"]).unwrap();
         let p = parse_mpoly(&v, "3/2*x^2*y - 4*(x + y)^3 + 0.25").unwrap();
         assert_eq!(parse_mpoly(&v, &p.to_cas()).unwrap(), p);
-        let s = ParamSpace::standard();
-        let q = parse_param(&s, "-(64*(f1 + f2)^6*(2*f1^2*f2 - mu)/(f1 - f2)^2)").unwrap();
+        let s = crate::param::test_space();
+        let q = parse_param(&s, "-(64*(a1 + a2)^6*(2*a1^2*a2 - nu)/(a1 - a2)^2)").unwrap();
         assert_eq!(q.denom_exps(), &[0, 2]);
         assert_eq!(parse_param(&s, &q.show(Style::Cas)).unwrap(), q);
     }
@@ -326,10 +402,101 @@ mod tests {
         );
         assert!(parse_mpoly(&v, "x^-1").is_err());
         assert!(parse_mpoly(&v, "").is_err());
-        let s = ParamSpace::standard();
+        let s = crate::param::test_space();
         assert!(matches!(
-            parse_param(&s, "mu/(f1 + 2*f2)"),
+            parse_param(&s, "nu/(a1 + 2*a2)"),
             Err(Error::NotDesignated(_))
         ));
+    }
+
+    #[test]
+    fn decimals_and_scientific_notation_are_exact() {
+        let v = Vars::new(&["x"]).unwrap();
+        let c = |s: &str| parse_mpoly(&v, s).map(|p| p.constant_term());
+        let r = |s: &str| s.parse::<Rat>().unwrap();
+        assert_eq!(c("1e-3").unwrap(), r("1/1000"));
+        assert_eq!(c("2.5E+4").unwrap(), r("25000"));
+        assert_eq!(c("0.1e1").unwrap(), r("1"));
+        assert_eq!(c(".5e2 - 1.25").unwrap(), r("195/4"));
+        assert_eq!(c("3E0*2").unwrap(), r("6"));
+        assert_eq!(c("1e10000").unwrap(), Ring::pow(&Rat::from(10), 10_000));
+        for bad in ["1e", "1e+", "2.5e-x", "1.2.3", "1e10001", "1e99999999999"] {
+            let e = parse_mpoly(&v, bad).unwrap_err().to_string();
+            assert!(e.contains("position 1 of"), "{bad}: {e}");
+        }
+        // the exponent's 'e' is not a name: x*1e2 is 100 x, and e2 alone stays a name
+        let w = Vars::new(&["x", "e2"]).unwrap();
+        assert_eq!(
+            parse_mpoly(&w, "x*1e2 + e2").unwrap(),
+            parse_mpoly(&w, "100*x + e2").unwrap()
+        );
+    }
+
+    /// A target that records literals as typed and has one function, to see what the
+    /// reader hands over.
+    #[derive(Clone, Debug, PartialEq)]
+    struct Seen(String);
+    impl Target for Seen {
+        type Error = Error;
+        fn number(&self, r: Rat) -> Self {
+            Seen(r.to_string())
+        }
+        fn literal(&self, text: &str, value: Rat) -> Result<Self, Error> {
+            Ok(Seen(format!("{text}={value}")))
+        }
+        fn name(&self, n: &str) -> Result<Self, Error> {
+            Ok(Seen(n.into()))
+        }
+        fn call(&self, name: &str, arg: Self) -> Result<Self, Error> {
+            if name == "twice" {
+                Ok(Seen(format!("{0}{0}", arg.0)))
+            } else if name == "id" {
+                Ok(arg)
+            } else {
+                Err(Error::UnknownFunction(name.into()))
+            }
+        }
+        fn add(&self, o: &Self) -> Self {
+            Seen(format!("({}+{})", self.0, o.0))
+        }
+        fn sub(&self, o: &Self) -> Self {
+            Seen(format!("({}-{})", self.0, o.0))
+        }
+        fn mul(&self, o: &Self) -> Self {
+            Seen(format!("({}*{})", self.0, o.0))
+        }
+        fn div(&self, o: &Self) -> Result<Self, Error> {
+            Ok(Seen(format!("({}/{})", self.0, o.0)))
+        }
+        fn pow(&self, e: u32) -> Self {
+            Seen(format!("{}^{e}", self.0))
+        }
+        fn neg(&self) -> Self {
+            Seen(format!("neg {}", self.0))
+        }
+    }
+
+    #[test]
+    fn function_calls_go_to_the_target() {
+        let t = Seen(String::new());
+        assert_eq!(
+            parse(&t, "twice( 0.50 + y)/-2e1").unwrap().0,
+            "((0.50=1/2+y)(0.50=1/2+y)/neg 2e1=20)"
+        );
+        assert_eq!(
+            parse(&t, "exp(1)"),
+            Err(Error::UnknownFunction("exp".into()))
+        );
+        // the polynomial targets have no functions
+        let v = Vars::new(&["x"]).unwrap();
+        assert_eq!(
+            parse_mpoly(&v, "sqrt(x)").unwrap_err().to_string(),
+            "unknown function 'sqrt': this input has no functions"
+        );
+        // calls nest like parentheses, under the same limit
+        let deep = |n: usize| format!("{}1{}", "id(".repeat(n), ")".repeat(n));
+        assert!(parse(&t, &deep(MAX_NESTING)).is_ok());
+        let e = parse(&t, &deep(MAX_NESTING + 1)).unwrap_err().to_string();
+        assert!(e.contains("more than 200 levels"), "{e}");
     }
 }

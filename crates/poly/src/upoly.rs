@@ -655,10 +655,9 @@ mod tests {
         assert_eq!(UPoly::gcd(&p(&[3]), &a), UPoly::one());
     }
 
-    /// The example of the paper: with f the frequency-ratio variable,
-    /// gcd((f+1)(f^2+4f+1), f(f^2+10f+1)) = 1 over Q.
+    /// gcd((f+1)(f^2+4f+1), f(f^2+10f+1)) = 1 over Q, with the cofactors.
     #[test]
-    fn gcd_ext_paper_example() {
+    fn gcd_ext_coprime_cubics() {
         let f = UPoly::x();
         let one = UPoly::one();
         let a = (&f + &one) * (&f * &f + f.scale(&Rat::from(4)) + one.clone());
@@ -755,7 +754,7 @@ mod tests {
 
     #[test]
     fn mpoly_round_trip() {
-        let v = Vars::new(&["f", "mu"]).unwrap();
+        let v = Vars::new(&["f", "nu"]).unwrap();
         let a = qp(&["-4", "0", "3/2"]);
         let m = a.to_mpoly(&v, 0).unwrap();
         assert_eq!(m.to_string(), "3/2*f^2 - 4");
@@ -763,7 +762,7 @@ mod tests {
         let m1 = a.to_mpoly(&v, 1).unwrap();
         assert_eq!(UPoly::from_mpoly(&m1, 1).unwrap(), a);
         assert!(
-            matches!(UPoly::from_mpoly(&m1, 0), Err(Error::UnknownVariable(n, _)) if n == "mu")
+            matches!(UPoly::from_mpoly(&m1, 0), Err(Error::UnknownVariable(n, _)) if n == "nu")
         );
         assert!(UPoly::from_mpoly(&m, 5).is_err());
         assert!(a.to_mpoly(&v, 2).is_err());
@@ -788,14 +787,14 @@ mod tests {
         assert_eq!(a.show(Style::Cas, "x"), "3/2*x^2 - 4");
         assert_eq!(a.show(Style::Latex, "x"), "\\frac{3}{2} x^{2} - 4");
         assert_eq!(
-            qp(&["1/3", "-1", "0", "-1"]).show(Style::Latex, "f1"),
-            "-f_{1}^{3} - f_{1} + \\frac{1}{3}"
+            qp(&["1/3", "-1", "0", "-1"]).show(Style::Latex, "a1"),
+            "-a_{1}^{3} - a_{1} + \\frac{1}{3}"
         );
         assert_eq!(UPoly::zero().to_string(), "0");
         assert_eq!(p(&[-2]).to_string(), "-2");
         assert_eq!(p(&[0, -1]).to_string(), "-x");
-        assert_eq!(p(&[1, 1]).show(Style::Text, "mu"), "mu + 1");
-        assert_eq!(p(&[1, 1]).show(Style::Latex, "mu"), "\\mu + 1");
+        assert_eq!(p(&[1, 1]).show(Style::Text, "nu"), "nu + 1");
+        assert_eq!(p(&[1, 1]).show(Style::Latex, "nu"), "\\nu + 1");
     }
 
     #[test]

@@ -6,7 +6,7 @@ use kamnf_birkhoff::NormalForm;
 use kamnf_poly::{Error, MPoly, Param, Rat, Ring, UPoly, Vars};
 use std::sync::Arc;
 
-/// Index of f1, f2, mu in the parameter space (`ParamSpace::standard`).
+/// Index of f1, f2, mu in the parameter space (`kamnf_birkhoff::scalar::paper_space`).
 pub const F1: usize = 0;
 pub const F2: usize = 1;
 pub const MU: usize = 2;
@@ -143,7 +143,7 @@ mod tests {
 
     #[test]
     fn common_denominator_recombines() {
-        let s = ParamSpace::standard();
+        let s = kamnf_birkhoff::scalar::paper_space();
         let f1 = s.param("f1").unwrap();
         let w = kamnf_birkhoff::normal_form::w_vars();
         let part = MPoly::var(&w, 0).scale(&f1.div_factor(1, 2));

@@ -736,12 +736,11 @@ mod tests {
 
     #[test]
     fn param_kernel_agrees_with_generic() {
-        use crate::param::ParamSpace;
-        let s = ParamSpace::standard();
-        let (f1, f2, mu) = (
-            s.param("f1").unwrap(),
-            s.param("f2").unwrap(),
-            s.param("mu").unwrap(),
+        let s = crate::param::test_space();
+        let (a1, a2, nu) = (
+            s.param("a1").unwrap(),
+            s.param("a2").unwrap(),
+            s.param("nu").unwrap(),
         );
         let l = Layout::new(2).unwrap();
         let mk = |v: Vec<([u32; 2], Param)>| {
@@ -752,16 +751,16 @@ mod tests {
             t.sort_by_key(|x| Reverse(x.0));
             t.into_iter().unzip::<u64, Param, Vec<u64>, Vec<Param>>()
         };
-        // (f1 - f2)/(f1 + f2) * x + mu/(f1 - f2)^2 * y + 3, times f1 * x + (f1 + f2) * y + 1/(f1 + f2):
+        // (a1 - a2)/(a1 + a2) * x + nu/(a1 - a2)^2 * y + 3, times a1 * x + (a1 + a2) * y + 1/(a1 + a2):
         // products cancel designated factors, and the y^2-free terms sum across denominators.
         let a = mk(vec![
-            ([1, 0], f1.sub(&f2).div_factor(0, 1)),
-            ([0, 1], mu.div_factor(1, 2)),
+            ([1, 0], a1.sub(&a2).div_factor(0, 1)),
+            ([0, 1], nu.div_factor(1, 2)),
             ([0, 0], Param::from_i64(3)),
         ]);
         let b = mk(vec![
-            ([1, 0], f1.clone()),
-            ([0, 1], f1.add(&f2)),
+            ([1, 0], a1.clone()),
+            ([0, 1], a1.add(&a2)),
             (
                 [0, 0],
                 Param::from_poly(&s, MPoly::one(s.vars())).div_factor(0, 1),

@@ -1,7 +1,7 @@
 //! Printing: plain text, LaTeX, and a form that a computer-algebra system reads back.
 //!
-//! The plain text and the CAS form coincide (`3/2*f1^2*mu - 4*f2`): integers, `p/q`, the
-//! variable names, `+ - * / ^` and parentheses. LaTeX writes `\frac{3}{2} f_{1}^{2} \mu`.
+//! The plain text and the CAS form coincide (`3/2*a1^2*nu - 4*a2`): integers, `p/q`, the
+//! variable names, `+ - * / ^` and parentheses. LaTeX writes `\frac{3}{2} a_{1}^{2} \nu`.
 
 use super::MPoly;
 use crate::ring::Ring;
@@ -47,7 +47,7 @@ const GREEK: &[&str] = &[
 ];
 
 /// LaTeX for a variable name: trailing digits become a subscript, Greek names a macro
-/// (`f1` → `f_{1}`, `mu` → `\mu`, `omega2` → `\omega_{2}`).
+/// (`a1` → `a_{1}`, `nu` → `\nu`, `omega2` → `\omega_{2}`).
 pub fn latex_name(name: &str) -> String {
     let cut = name.trim_end_matches(|c: char| c.is_ascii_digit()).len();
     let (base, digits) = name.split_at(cut);
