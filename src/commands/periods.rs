@@ -11,7 +11,7 @@ use kamnf_periodcheck::nf_period::NfNumeric;
 use kamnf_periodcheck::plot::{figure, Series};
 use kamnf_periodcheck::reduced::Coords;
 use kamnf_periodcheck::table::{compute, Config, Table};
-use kamnf_periodcheck::{expr, Real, DD};
+use kamnf_periodcheck::{input, Real, DD};
 use kamnf_poly::{MPoly, Param};
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
@@ -83,7 +83,7 @@ impl Default for Args {
 
 fn list<R: Real>(flag: &str, s: &str) -> Result<Vec<R>, String> {
     s.split(',')
-        .map(|x| expr::eval::<R>(x.trim()).map_err(|e| format!("--{flag}: {e}")))
+        .map(|x| input::eval::<R>(x.trim()).map_err(|e| format!("--{flag}: {e}")))
         .collect()
 }
 
@@ -119,7 +119,7 @@ pub fn parse_orders(s: &str) -> Result<Vec<u32>, String> {
 }
 
 fn config<R: Real>(a: &Args, orders: &[u32]) -> Result<Config<R>, String> {
-    let one = |flag: &str, s: &str| expr::eval::<R>(s).map_err(|e| format!("--{flag}: {e}"));
+    let one = |flag: &str, s: &str| input::eval::<R>(s).map_err(|e| format!("--{flag}: {e}"));
     let eps = list::<R>("eps", &a.eps)?;
     if let Some(e) = eps
         .iter()

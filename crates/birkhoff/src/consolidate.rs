@@ -25,7 +25,7 @@ use crate::normal_form::{w_vars, NormalForm, MAX_ORDER};
 use crate::reversible::EvenPoly;
 use crate::scalar::Params;
 use crate::zpart::ZPart;
-use kamnf_poly::{Error, Int, MPoly, Param, ParamSpace, Rat, Ring, Series, Vars};
+use kamnf_poly::{Error, Int, MPoly, Param, Rat, Ring, Series, Vars};
 
 use std::collections::BTreeMap;
 use std::sync::Arc;

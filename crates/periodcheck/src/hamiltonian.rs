@@ -31,16 +31,16 @@ pub struct Model<R> {
 
 impl<R: Real> Model<R> {
     /// The model; `f1 > f2 > 0` is required (the paper's standing assumption).
-    pub fn new(f1: R, f2: R, mu: R) -> Result<Model<R>, String> {
+    pub fn new(f1: R, f2: R, mu: R) -> Result<Model<R>, crate::Error> {
         if !(f2 > R::zero()) || !(f1 > f2) {
-            return Err(format!(
+            return Err(crate::Error::Domain(format!(
                 "need f1 > f2 > 0 (the assumption under eq. (HamToBeNormaled)); got f1 = {}, f2 = {}",
                 f1.to_f64(),
                 f2.to_f64()
-            ));
+            )));
         }
         if !mu.is_finite() {
-            return Err("mu is not a finite number".into());
+            return Err(crate::Error::Domain("mu is not a finite number".into()));
         }
         let sum = f1 + f2;
         Ok(Model {

@@ -23,12 +23,14 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod dd;
-pub mod expr;
+pub mod error;
+pub mod input;
 pub mod float;
 pub mod hamiltonian;
 pub mod integrator;
 
 pub use dd::DD;
+pub use error::Error;
 pub use float::Real;
 pub mod nf_period;
 pub mod paper;

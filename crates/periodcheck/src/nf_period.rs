@@ -19,6 +19,7 @@
 //! invariant functions, and J is the quadratic momentum), so they may be computed on the
 //! original coordinates.
 
+use crate::error::Error;
 use crate::float::Real;
 use crate::hamiltonian::Model;
 use kamnf_poly::{MPoly, Param, Rat};
@@ -31,8 +32,8 @@ pub struct NfNumeric<R> {
 
 fn eval_rat_poly<R: Real>(
     p: &MPoly<Rat>,
-    at: &dyn Fn(&str) -> Result<R, String>,
-) -> Result<R, String> {
+    at: &dyn Fn(&str) -> Result<R, Error>,
+) -> Result<R, Error> {
     let names = p.vars().names().to_vec();
     let vals: Vec<R> = names.iter().map(|n| at(n)).collect::<Result<_, _>>()?;
     let mut s = R::zero();
@@ -49,13 +50,13 @@ fn eval_rat_poly<R: Real>(
 }
 
 /// A parametric coefficient (numerator over powers of designated factors) at (f1, f2, mu).
-pub fn eval_param<R: Real>(c: &Param, f1: R, f2: R, mu: R) -> Result<R, String> {
-    let at = |n: &str| -> Result<R, String> {
+pub fn eval_param<R: Real>(c: &Param, f1: R, f2: R, mu: R) -> Result<R, Error> {
+    let at = |n: &str| -> Result<R, Error> {
         match n {
             "f1" => Ok(f1),
             "f2" => Ok(f2),
             "mu" => Ok(mu),
-            _ => Err(format!("unexpected parameter '{n}' in the normal form")),
+            _ => Err(Error::NormalForm(format!("unexpected parameter '{n}' in the normal form"))),
         }
     };
     let mut v = eval_rat_poly(c.numer(), &at)?;
@@ -65,9 +66,9 @@ pub fn eval_param<R: Real>(c: &Param, f1: R, f2: R, mu: R) -> Result<R, String> 
             if e > 0 {
                 let d = eval_rat_poly(f, &at)?;
                 if d == R::zero() {
-                    return Err(format!(
+                    return Err(Error::NormalForm(format!(
                         "the factor {f} of a normal-form denominator vanishes"
-                    ));
+                    )));
                 }
                 v = v / d.powi(e);
             }
@@ -78,20 +79,20 @@ pub fn eval_param<R: Real>(c: &Param, f1: R, f2: R, mu: R) -> Result<R, String> 
 
 impl<R: Real> NfNumeric<R> {
     /// From the symbolic `h[k] = H_{2k}` in (w1, w2) (as `kamnf_birkhoff::symbolic` returns).
-    pub fn from_symbolic(h: &[MPoly<Param>], f1: R, f2: R, mu: R) -> Result<NfNumeric<R>, String> {
+    pub fn from_symbolic(h: &[MPoly<Param>], f1: R, f2: R, mu: R) -> Result<NfNumeric<R>, Error> {
         let parts = h
             .iter()
             .map(|p| {
                 p.terms()
                     .map(|(e, c)| {
                         if e.len() != 2 {
-                            return Err(
-                                "the normal form must be a polynomial in (w1, w2)".to_string()
-                            );
+                            return Err(Error::NormalForm(
+                                "the normal form must be a polynomial in (w1, w2)".to_string(),
+                            ));
                         }
                         Ok((e[0], e[1], eval_param(c, f1, f2, mu)?))
                     })
-                    .collect::<Result<Vec<_>, String>>()
+                    .collect::<Result<Vec<_>, Error>>()
             })
             .collect::<Result<_, _>>()?;
         Ok(NfNumeric { parts })
@@ -131,7 +132,7 @@ impl<R: Real> NfNumeric<R> {
     }
 
     /// (w1, w2) on H^nf_{2i} = E, -w1 + w2 = J (Newton in working precision).
-    pub fn solve(&self, m: &Model<R>, order: u32, e: R, j: R) -> Result<(R, R), String> {
+    pub fn solve(&self, m: &Model<R>, order: u32, e: R, j: R) -> Result<(R, R), Error> {
         let (o1, o2) = m.omegas();
         let mut w1 = (e + o2 * j) / (o1 - o2);
         let mut last = None;
@@ -156,22 +157,24 @@ impl<R: Real> NfNumeric<R> {
                 last = Some(false);
             }
         }
-        Err(format!("H^nf_{order} = E, -w1 + w2 = J has no solution reachable by Newton's method from the linear one (energy too large for this normal form)"))
+        Err(Error::NormalForm(format!("H^nf_{order} = E, -w1 + w2 = J has no solution reachable by Newton's method from the linear one (energy too large for this normal form)")))
     }
 
     /// `T^nf_{2i} = 2 pi m / |dH/dw1 + dH/dw2|` at energy E and momentum J.
-    pub fn period(&self, m: &Model<R>, order: u32, e: R, j: R) -> Result<R, String> {
+    pub fn period(&self, m: &Model<R>, order: u32, e: R, j: R) -> Result<R, Error> {
         if order < 2 || order % 2 == 1 || order > self.max_order() {
-            return Err(format!(
+            return Err(Error::NormalForm(format!(
                 "the normal form was computed through H{} only: order {order} is not available (use an even order 2..={})",
                 self.max_order(),
                 self.max_order()
-            ));
+            )));
         }
         let (w1, w2) = self.solve(m, order, e, j)?;
         let (_, nu) = self.value_and_nu(order, w1, w2);
         if nu == R::zero() {
-            return Err(format!("the frequency of H^nf_{order} vanishes here"));
+            return Err(Error::NormalForm(format!(
+                "the frequency of H^nf_{order} vanishes here"
+            )));
         }
         Ok(R::from_f64(2.0) * R::pi() * m.multiplier() / nu.abs())
     }

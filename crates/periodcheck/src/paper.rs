@@ -175,7 +175,7 @@ pub fn recompute() -> Result<Table<DD>, String> {
     let cfg = Config::<DD>::paper();
     let nf = kamnf_birkhoff::consolidate::symbolic_fast(4).map_err(|e| e.to_string())?;
     let num = NfNumeric::from_symbolic(&nf.h, cfg.f1, cfg.f2, cfg.mu)?;
-    compute(&cfg, &num, |_, _| {})
+    Ok(compute(&cfg, &num, |_, _| {})?)
 }
 
 /// Every disagreement between Table nf-ok-table / eq. (nfpers) and the computation, for

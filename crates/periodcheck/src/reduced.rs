@@ -14,6 +14,7 @@
 //! Initial data: the paper's `eps q0, eps p0` are (q1, q2) and (u1, u2) of
 //! eq. (HamToBeNormaled) (see [`Coords`]); this is what reproduces Table nf-ok-table.
 
+use crate::error::Error;
 use crate::float::Real;
 use crate::hamiltonian::{Model, State};
 use crate::integrator::{Event, IntegError, Solver};
@@ -91,7 +92,7 @@ pub struct Period<R> {
 
 /// The period of the reduced motion through `x0`, with the integrator settings of the
 /// precision (`R::GBS_STAGES` stages, tolerance `R::GBS_RTOL`).
-pub fn reduced_period<R: Real>(m: &Model<R>, x0: &State<R>) -> Result<Period<R>, String> {
+pub fn reduced_period<R: Real>(m: &Model<R>, x0: &State<R>) -> Result<Period<R>, Error> {
     reduced_period_with(m, x0, R::GBS_STAGES, R::GBS_RTOL)
 }
 
@@ -102,26 +103,30 @@ pub fn reduced_period_with<R: Real>(
     x0: &State<R>,
     stages: usize,
     rtol: f64,
-) -> Result<Period<R>, String> {
+) -> Result<Period<R>, Error> {
     let rho = x0[0] * x0[0] + x0[1] * x0[1];
     if !(rho < R::one()) {
-        return Err(format!(
+        return Err(Error::Domain(format!(
             "the initial point has |q| = {:.6} >= 1, outside the domain of eq. (HamToBeNormaled)",
             rho.to_f64().sqrt()
-        ));
+        )));
     }
     if x0.iter().all(|v| *v == R::zero()) {
-        return Err("the initial point is the equilibrium itself: eps, q0 or p0 is zero".into());
+        return Err(Error::Domain(
+            "the initial point is the equilibrium itself: eps, q0 or p0 is zero".into(),
+        ));
     }
     let w0 = m.invariants(x0);
     let size = w0[0] + w0[1];
     let rad2 = w0[2] * w0[2] + w0[3] * w0[3];
     if !(rad2.to_f64() > 1e-12 * size.to_f64() * size.to_f64()) {
-        return Err("the initial point is (nearly) on a relative equilibrium w1 = 0 or w2 = 0 (w3 = w4 = 0): its reduced period is not defined".into());
+        return Err(Error::Domain("the initial point is (nearly) on a relative equilibrium w1 = 0 or w2 = 0 (w3 = w4 = 0): its reduced period is not defined".into()));
     }
     let sec = Section::through(m, x0);
     let f = |x: &State<R>| m.rhs(x);
-    let fx0 = f(x0).ok_or("the vector field is undefined at the initial point")?;
+    let fx0 = f(x0).ok_or_else(|| {
+        Error::Domain("the vector field is undefined at the initial point".into())
+    })?;
     let rate = sec.rate(x0, &fx0);
     let dir = if rate > R::zero() { 1.0 } else { -1.0 };
     let fast = R::from_f64(2.0) * R::pi() / m.f1;
@@ -137,8 +142,8 @@ pub fn reduced_period_with<R: Real>(
     let hit = solver
         .until_event(&f, x0, fast * R::from_f64(0.02), t0 * R::from_f64(50.0), &sec, dir, accept)
         .map_err(|e| match e {
-            IntegError::NoEvent(_) => format!("{e} (50 T0): the orbit is too far from the equilibrium for a periodic reduced motion"),
-            _ => e.to_string(),
+            IntegError::NoEvent(_) => Error::Integration(format!("{e} (50 T0): the orbit is too far from the equilibrium for a periodic reduced motion")),
+            _ => Error::Integration(e.to_string()),
         })?;
     Ok(Period {
         t: hit.t,

@@ -5,6 +5,7 @@
 //! eps list that does not double, row j uses the next row:
 //! `r = ln|d_{j+1}/d_j| / ln(eps_{j+1}/eps_j)`, which is the same number when eps doubles.
 
+use crate::error::Error;
 use crate::float::Real;
 use crate::hamiltonian::Model;
 use crate::nf_period::NfNumeric;
@@ -75,24 +76,30 @@ pub fn row<R: Real>(
     cfg: &Config<R>,
     nf: &NfNumeric<R>,
     eps: R,
-) -> Result<Row<R>, String> {
+) -> Result<Row<R>, Error> {
     if !(eps > R::zero()) {
-        return Err(format!("eps = {} must be positive", eps.to_f64()));
+        return Err(Error::Domain(format!(
+            "eps = {} must be positive",
+            eps.to_f64()
+        )));
     }
     let x0 = initial_state(m, cfg.coords, eps, cfg.q0, cfg.p0);
+    let at_eps = |e: Error| Error::AtEps {
+        eps: eps.to_f64(),
+        source: Box::new(e),
+    };
     let energy = m
         .energy(&x0)
-        .ok_or_else(|| format!("eps = {}: the initial point has |q| >= 1", eps.to_f64()))?;
+        .ok_or_else(|| at_eps(Error::Domain("the initial point has |q| >= 1".into())))?;
     let momentum = m.momentum(&x0);
-    let p = reduced_period(m, &x0).map_err(|e| format!("eps = {}: {e}", eps.to_f64()))?;
+    let p = reduced_period(m, &x0).map_err(at_eps)?;
     let tnf = cfg
         .orders
         .iter()
         .map(|&o| {
-            nf.period(m, o, energy, momentum)
-                .map_err(|e| format!("eps = {}: {e}", eps.to_f64()))
+            nf.period(m, o, energy, momentum).map_err(at_eps)
         })
-        .collect::<Result<Vec<R>, String>>()?;
+        .collect::<Result<Vec<R>, Error>>()?;
     Ok(Row {
         eps,
         energy,
@@ -120,17 +127,17 @@ pub fn compute<R: Real>(
     cfg: &Config<R>,
     nf: &NfNumeric<R>,
     mut progress: impl FnMut(usize, usize),
-) -> Result<Table<R>, String> {
+) -> Result<Table<R>, Error> {
     let m = Model::new(cfg.f1, cfg.f2, cfg.mu)?;
     if cfg.eps.is_empty() {
-        return Err("no eps values".into());
+        return Err(Error::Domain("no eps values".into()));
     }
     for &o in &cfg.orders {
         if o < 2 || o % 2 == 1 || o > nf.max_order() {
-            return Err(format!(
+            return Err(Error::NormalForm(format!(
                 "order {o}: the normal form offers the even orders 2..={} here",
                 nf.max_order()
-            ));
+            )));
         }
     }
     let mut rows = Vec::with_capacity(cfg.eps.len());
