@@ -15,16 +15,15 @@
 //! division is by the integer 4. It is even in v3, so it is built directly in the even
 //! representation of [`crate::reversible`] (w1, w2, v4, F, m; [`even_hamiltonian`]; a test
 //! checks it against [`scaled_hamiltonian`]), normalised there over integer polynomials with
-//! a common denominator ([`ZPart`]), and converted to [`Param`] coefficients in (f1, f2, mu)
+//! a common denominator ([`CdPoly`]), and converted to [`Param`] coefficients in (f1, f2, mu)
 //! once, at the end ([`to_param`]). Tests compare it with the direct computation over
 //! [`Param`] ([`crate::normal_form::symbolic`]).
 
 use crate::invariants::{reduce, V3, V4, W1, W2};
 use crate::lie_series::w_weights;
 use crate::normal_form::{w_vars, NormalForm, MAX_ORDER};
-use crate::reversible::EvenPoly;
 use crate::scalar::Params;
-use crate::zpart::ZPart;
+use kamnf_poly::CdPoly;
 use kamnf_poly::{Error, Int, MPoly, Param, Rat, Ring, Series, Vars};
 
 use std::collections::BTreeMap;
@@ -149,7 +148,7 @@ fn consolidated(n: u32, with_generators: bool) -> Result<NormalForm<Param>, Erro
     let w = [1, 1, 1, 0, 0];
     let parts: Vec<MPoly<Rat>> = (0..=n).map(|d| h.weighted_part(&w, d as u64)).collect();
     // (omega1 - omega2)/F = 4 G^2 = 4
-    let parts: Vec<ZPart> = parts.iter().map(ZPart::from_rat).collect();
+    let parts: Vec<CdPoly> = parts.iter().map(CdPoly::from_rat).collect();
     let (h, g) = crate::reversible::normalize(&parts, |p| p.scale_frac(1, 4));
     let p = Params::symbolic();
     Ok(NormalForm {
@@ -170,10 +169,10 @@ fn consolidated(n: u32, with_generators: bool) -> Result<NormalForm<Param>, Erro
 /// unchanged (those of `c H` are those of `H`), and `G_k` scales as `s^(2k-2)` when (f1, f2,
 /// mu) scales by s; so the term `c w^a v3^b v4^e F^i m^j` (at G = 1, m = mu/F) is
 /// `c F^(i-j) G^(2k-2-i) mu^j w^a v3^b v4^e`.
-fn generators_to_param(g: &[ZPart]) -> Result<Vec<MPoly<Param>>, Error> {
-    let odd: Vec<ZPart> = g
+fn generators_to_param(g: &[CdPoly]) -> Result<Vec<MPoly<Param>>, Error> {
+    let odd: Vec<CdPoly> = g
         .iter()
-        .map(|gk| ZPart::from_rat(&crate::reversible::odd_to_invariants(&gk.to_rat(), &vars())))
+        .map(|gk| CdPoly::from_rat(&crate::reversible::odd_to_invariants(&gk.to_rat(), &vars())))
         .collect();
     to_param_with(
         &odd,
@@ -194,7 +193,7 @@ type Term<'a> = (i64, i64, &'a Int);
 /// the smallest powers of F and G that clear it, and divided by the part's common
 /// denominator once, so it is canonical as constructed (no cancellation is attempted beyond
 /// the one check [`Param::div_factor`] makes).
-pub fn to_param(h: &[ZPart]) -> Result<Vec<MPoly<Param>>, Error> {
+pub fn to_param(h: &[CdPoly]) -> Result<Vec<MPoly<Param>>, Error> {
     to_param_with(
         h,
         &[W1, W2],
@@ -209,7 +208,7 @@ pub fn to_param(h: &[ZPart]) -> Result<Vec<MPoly<Param>>, Error> {
 /// `out_vars`, those at `f` and `m` the powers of F and m, and `exps(d, i, j)` gives the
 /// powers of F and G of a term `F^i m^j` of entry d.
 fn to_param_with(
-    h: &[ZPart],
+    h: &[CdPoly],
     key: &[usize],
     f: usize,
     m: usize,

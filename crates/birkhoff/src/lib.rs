@@ -37,7 +37,6 @@ pub mod paper;
 pub mod reversible;
 pub mod scalar;
 pub mod user_hamiltonian;
-pub mod zpart;
 
 pub use normal_form::{normal_form, symbolic, NormalForm};
 pub use scalar::{Params, Scalar};

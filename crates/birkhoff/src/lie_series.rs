@@ -8,7 +8,7 @@
 use crate::homological::solve;
 use crate::invariants::{bracket, reduce};
 use crate::scalar::Scalar;
-use crate::zpart::ZPart;
+use kamnf_poly::CdPoly;
 use kamnf_poly::{Error, MPoly, Rat, Ring};
 
 /// Weights giving the degree in the invariants w1, w2, v3, v4 (the first four variables);
@@ -107,7 +107,7 @@ pub fn normalize<S: Scalar>(
     })
 }
 
-/// Over Q (a rational parameter point), the even route in [`ZPart`]s: integer numerators over
+/// Over Q (a rational parameter point), the even route in [`CdPoly`]s: integer numerators over
 /// a common denominator, so that sums and products pay no gcd per term. `None` for any other
 /// coefficient ring.
 fn normalize_rat<S: Scalar>(
@@ -121,7 +121,7 @@ fn normalize_rat<S: Scalar>(
         .map(|p| (p as &dyn Any).downcast_ref::<MPoly<Rat>>())
         .collect::<Option<_>>()?;
     let inv = (inv_omega as &dyn Any).downcast_ref::<Rat>()?;
-    let z: Vec<ZPart> = parts.into_iter().map(ZPart::from_rat).collect();
+    let z: Vec<CdPoly> = parts.into_iter().map(CdPoly::from_rat).collect();
     let (nf, gens) = crate::reversible::normalize(&z, |p| p.scale_rat(inv));
     let back = |p: MPoly<Rat>| -> MPoly<S> {
         *(Box::new(p) as Box<dyn Any>)

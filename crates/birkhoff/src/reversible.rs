@@ -21,7 +21,7 @@
 //! Polynomials here have the variables (w1, w2, v4, parameters...): [`W1`], [`W2`], [`V4`].
 
 use crate::scalar::Scalar;
-use kamnf_poly::{MPoly, Rat, Ring, Vars};
+use kamnf_poly::{CdPoly, MPoly, Rat, Ring, Vars};
 use std::sync::Arc;
 
 /// Indices of the invariants in the even representation.
@@ -94,7 +94,7 @@ pub fn odd_to_invariants<R: Ring>(g: &MPoly<R>, v: &Arc<Vars>) -> MPoly<R> {
 }
 
 /// What the normalisation needs of a polynomial in the even representation; implemented by
-/// [`MPoly`] over any [`Scalar`] and by [`crate::zpart::ZPart`] (integer numerator over a
+/// [`MPoly`] over any [`Scalar`] and by [`CdPoly`] (integer numerator over a
 /// common denominator).
 pub trait EvenPoly: Clone {
     fn zero_like(&self) -> Self;
@@ -299,6 +299,50 @@ pub fn normalize<P: EvenPoly>(parts: &[P], div_omega: impl Fn(&P) -> P) -> (Vec<
     (parts, gens)
 }
 
+/// The even route over Q in integer numerators over one denominator (see
+/// [`kamnf_poly::cdpoly`]): sums are integer merges and products integer products.
+impl EvenPoly for CdPoly {
+    fn zero_like(&self) -> Self {
+        CdPoly::zero(self.numer())
+    }
+    fn is_zero(&self) -> bool {
+        CdPoly::is_zero(self)
+    }
+    fn add(&self, o: &Self) -> Self {
+        CdPoly::add(self, o)
+    }
+    fn sub(&self, o: &Self) -> Self {
+        CdPoly::sub(self, o)
+    }
+    fn mul(&self, o: &Self) -> Self {
+        CdPoly::mul(self, o)
+    }
+    fn scale_frac(&self, p: i64, q: i64) -> Self {
+        CdPoly::scale_frac(self, p, q)
+    }
+    fn derivative(&self, var: usize) -> Self {
+        CdPoly::derivative(self, var)
+    }
+    fn mul_term(&self, m: u64, c: i64) -> Self {
+        CdPoly::mul_term(self, m, c)
+    }
+    fn split_v4(&self) -> Vec<Self> {
+        split_v4(self.numer())
+            .into_iter()
+            .map(|num| CdPoly::new(num, self.denom().clone()).expect("positive denominator"))
+            .collect()
+    }
+    fn join_v4(parts: &[Self]) -> Self {
+        let (nums, den) = CdPoly::over_common_denominator(parts);
+        CdPoly::new(join_v4(&nums), den)
+            .expect("positive denominator")
+            .reduced()
+    }
+    fn mono(&self, e: &[(usize, u32)]) -> u64 {
+        mono(self.numer(), e)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -351,7 +395,7 @@ mod tests {
             assert_eq!(a.h, b.h, "at ({f1}, {f2}, {mu})");
             assert_eq!(a.g, b.g, "at ({f1}, {f2}, {mu})");
         }
-        // symbolically, and through the integer representation of crate::zpart
+        // symbolically, and through the integer representation of kamnf_poly::cdpoly
         let p = Params::symbolic();
         let h = hamiltonian_invariants(&p, 4).unwrap();
         let a = normalize(&h, 4, &p.omega1(), &p.omega2()).unwrap();
@@ -362,8 +406,8 @@ mod tests {
         let parts: Vec<MPoly<Rat>> = (0..=7)
             .map(|d| he.weighted_part(&[1, 1, 1, 0, 0], d))
             .collect();
-        let zparts: Vec<crate::zpart::ZPart> =
-            parts.iter().map(crate::zpart::ZPart::from_rat).collect();
+        let zparts: Vec<CdPoly> =
+            parts.iter().map(CdPoly::from_rat).collect();
         let (qa, qg) = super::normalize(&parts, |p| p.scale(&r("1/4")));
         let (za, zg) = super::normalize(&zparts, |p| p.scale_frac(1, 4));
         for (x, y) in qa.iter().zip(&za).chain(qg.iter().zip(&zg)) {

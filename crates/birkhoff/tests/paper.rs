@@ -52,7 +52,7 @@ fn errata_list_names_every_disagreement() {
 #[test]
 fn printed_d4_d6_d8_are_the_engines() {
     use kamnf_birkhoff::paper::{twist_determinant, PRINTED_D};
-    use kamnf_poly::{parse::parse_param, ParamSpace};
+    use kamnf_poly::parse::parse_param;
     let nf = symbolic(4).unwrap();
     let s = kamnf_birkhoff::scalar::paper_space();
     for (k, printed) in PRINTED_D {

@@ -18,6 +18,7 @@
 
 mod ops;
 
+pub mod cdpoly;
 pub mod float;
 pub mod gauss;
 pub mod int;
@@ -30,6 +31,7 @@ pub mod series;
 pub mod sturm;
 pub mod upoly;
 
+pub use cdpoly::{CdGauss, CdPoly};
 pub use float::C64;
 pub use gauss::Gauss;
 pub use int::Int;
