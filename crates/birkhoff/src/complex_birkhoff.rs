@@ -36,13 +36,13 @@ impl ComplexField for Gauss {
 
 impl ComplexField for C64 {
     fn i() -> Self {
-        C64::I
+        C64::i()
     }
     fn is_real(&self) -> bool {
         self.im.abs() <= 1e-9 * self.re.abs().max(1.0)
     }
     fn negligible(&self, reference: &[Self]) -> bool {
-        self.abs() <= 1e-12 * reference.iter().map(|c| c.abs()).fold(0.0, f64::max)
+        self.norm() <= 1e-12 * reference.iter().map(|c| c.norm()).fold(0.0, f64::max)
     }
 }
 

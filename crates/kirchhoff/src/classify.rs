@@ -213,6 +213,7 @@ pub struct Classification {
     pub fl: f64,
     /// F_p^2 S_e^2 + 4 F_p F_q, eq. (KirSpecstab2).
     pub discriminant: f64,
+    #[serde(serialize_with = "crate::spectrum::cx_json")]
     pub eigenvalues: Vec<Cx>,
     #[serde(rename = "C1")]
     pub c1: Option<f64>,

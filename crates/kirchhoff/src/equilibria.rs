@@ -140,7 +140,7 @@ pub fn eigenvalues(a: &[[f64; 4]; 4]) -> [Cx; 4] {
         let mut delta = 0.0f64;
         for i in 0..4 {
             let (v, d) = p(z[i]);
-            if v.abs() == 0.0 {
+            if v.norm() == 0.0 {
                 continue;
             }
             let ratio = v / d;
@@ -152,7 +152,7 @@ pub fn eigenvalues(a: &[[f64; 4]; 4]) -> [Cx; 4] {
             }
             let w = ratio / (Cx::new(1.0, 0.0) - ratio * s);
             z[i] = z[i] - w;
-            delta = delta.max(w.abs());
+            delta = delta.max(w.norm());
         }
         if delta < 1e-17 * scale {
             break;
@@ -208,7 +208,7 @@ mod tests {
             Cx::new(1.0, 2.0),
         ];
         for (a, b) in e.iter().zip(&want) {
-            assert!((*a - *b).abs() < 1e-12, "{e:?}");
+            assert!((*a - *b).norm() < 1e-12, "{e:?}");
         }
     }
 
@@ -224,7 +224,7 @@ mod tests {
                 let d = p
                     .spectrum
                     .iter()
-                    .map(|a| (*a - *b).abs())
+                    .map(|a| (*a - *b).norm())
                     .fold(1.0, f64::min);
                 assert!(d < 1e-9, "pe {pe}: {:?} vs {want:?}", p.spectrum);
             }

@@ -319,6 +319,7 @@ pub struct SpectrumPoint {
     pub pe: f64,
     pub eps: f64,
     pub equilibrium: State,
+    #[serde(serialize_with = "crate::spectrum::cx_json")]
     pub eigenvalues: [Cx; 4],
     pub max_re: f64,
 }

@@ -3,63 +3,19 @@
 
 use crate::params::Vehicle;
 use serde::Serialize;
-use std::ops::{Add, Div, Mul, Neg, Sub};
 
-/// A complex number (only what the spectra need).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Cx {
-    pub re: f64,
-    pub im: f64,
-}
+/// A complex number: [`kamnf_poly::C64`] (num-complex's type).
+pub type Cx = kamnf_poly::C64;
 
-impl Cx {
-    pub const fn new(re: f64, im: f64) -> Cx {
-        Cx { re, im }
+/// Complex numbers in JSON as `{"re": .., "im": ..}` (num-complex's own serde form is a
+/// pair): for `#[serde(serialize_with = "crate::spectrum::cx_json")]` on eigenvalue lists.
+pub fn cx_json<S: serde::Serializer>(zs: &[Cx], s: S) -> Result<S::Ok, S::Error> {
+    #[derive(Serialize)]
+    struct ReIm {
+        re: f64,
+        im: f64,
     }
-    pub fn abs(self) -> f64 {
-        self.re.hypot(self.im)
-    }
-    pub fn conj(self) -> Cx {
-        Cx::new(self.re, -self.im)
-    }
-}
-
-impl Add for Cx {
-    type Output = Cx;
-    fn add(self, o: Cx) -> Cx {
-        Cx::new(self.re + o.re, self.im + o.im)
-    }
-}
-impl Sub for Cx {
-    type Output = Cx;
-    fn sub(self, o: Cx) -> Cx {
-        Cx::new(self.re - o.re, self.im - o.im)
-    }
-}
-impl Mul for Cx {
-    type Output = Cx;
-    fn mul(self, o: Cx) -> Cx {
-        Cx::new(
-            self.re * o.re - self.im * o.im,
-            self.re * o.im + self.im * o.re,
-        )
-    }
-}
-impl Div for Cx {
-    type Output = Cx;
-    fn div(self, o: Cx) -> Cx {
-        let d = o.re * o.re + o.im * o.im;
-        Cx::new(
-            (self.re * o.re + self.im * o.im) / d,
-            (self.im * o.re - self.re * o.im) / d,
-        )
-    }
-}
-impl Neg for Cx {
-    type Output = Cx;
-    fn neg(self) -> Cx {
-        Cx::new(-self.re, -self.im)
-    }
+    s.collect_seq(zs.iter().map(|z| ReIm { re: z.re, im: z.im }))
 }
 
 /// The relative equilibrium x_e: the vehicle, spin momentum S_e and vertical momentum P_e
@@ -187,7 +143,7 @@ mod tests {
             for l in e.redevals() {
                 // lambda^2 + i F_p S_e lambda + F_p F_q = 0
                 let r = l * l + Cx::new(0.0, fp * e.se) * l + Cx::new(fp * fq, 0.0);
-                assert!(r.abs() < 1e-13, "pe {pe}: residual {r:?}");
+                assert!(r.norm() < 1e-13, "pe {pe}: residual {r:?}");
             }
         }
     }

@@ -70,9 +70,9 @@ fn d4_matches_the_printed_formula_at_the_vehicle() {
 #[test]
 fn eigenvalues_at_the_transitions() {
     let z = at(1.0).eigenvalues();
-    assert!(z.iter().any(|l| l.abs() < 1e-12));
+    assert!(z.iter().any(|l| l.norm() < 1e-12));
     let w = at(2.0).redevals();
-    assert!((w[0] - w[1]).abs() < 1e-6);
+    assert!((w[0] - w[1]).norm() < 1e-6);
 }
 
 /// Top of Figure numeric-transition: with dissipation the spectrum of the persisting

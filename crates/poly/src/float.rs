@@ -50,25 +50,9 @@ impl ToF64 for f64 {
     }
 }
 
-/// A complex number in `f64`.
-#[derive(Clone, Copy, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-pub struct C64 {
-    pub re: f64,
-    pub im: f64,
-}
-
-impl C64 {
-    pub const I: C64 = C64 { re: 0.0, im: 1.0 };
-    pub fn new(re: f64, im: f64) -> C64 {
-        C64 { re, im }
-    }
-    pub fn abs(&self) -> f64 {
-        self.re.hypot(self.im)
-    }
-    pub fn conj(&self) -> C64 {
-        C64::new(self.re, -self.im)
-    }
-}
+/// A complex number in `f64`: num-complex's type, with this crate's ring traits (the
+/// arithmetic is the textbook one, as in its operators, so values agree bit for bit).
+pub type C64 = num_complex::Complex<f64>;
 
 impl Ring for C64 {
     fn zero() -> Self {
@@ -135,8 +119,6 @@ impl Show for C64 {
     }
 }
 
-crate::ring_ops!(C64);
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -144,10 +126,13 @@ mod tests {
     fn complex_field_laws() {
         let a = C64::new(1.5, -2.0);
         let b = C64::new(-0.25, 4.0);
-        assert_eq!(a * b, C64::new(1.5 * -0.25 + 8.0, 6.0 + 0.5));
-        let q = a.div(&b).unwrap() * b;
-        assert!((q - a).abs() < 1e-15);
-        assert!(C64::zero().inv().is_none());
-        assert_eq!(C64::I * C64::I, C64::from_i64(-1));
+        assert_eq!(Ring::mul(&a, &b), C64::new(1.5 * -0.25 + 8.0, 6.0 + 0.5));
+        assert_eq!(Ring::mul(&a, &b), a * b);
+        let q = Field::div(&a, &b).unwrap() * b;
+        assert!((q - a).norm() < 1e-15);
+        assert!(Field::inv(&<C64 as Ring>::zero()).is_none());
+        assert_eq!(Field::inv(&b), Some(C64::new(1.0, 0.0) / b));
+        assert_eq!(Ring::mul(&C64::i(), &C64::i()), <C64 as Ring>::from_i64(-1));
+        assert_eq!(C64::new(0.5, -2.0).show(Style::Text), "0.5 - 2*i");
     }
 }
