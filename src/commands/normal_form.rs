@@ -1,6 +1,6 @@
 //! `kamnf normal-form`: H2, H4, ..., H_{2N} of eq. (HamToBeNormaled).
 
-use super::style::{collected, common_factor};
+use super::style::collected;
 use crate::output::{json, latex_document, Format};
 use crate::Outcome;
 use kamnf_birkhoff::consolidate::symbolic_fast;
@@ -274,7 +274,7 @@ fn latex_part<S: Show + Ring>(p: &MPoly<S>) -> String {
     let Some(pp) = any.downcast_ref::<MPoly<Param>>() else {
         return format!("&{}", p.to_latex());
     };
-    let common = common_factor(pp.coeffs());
+    let common = Param::common_factor(pp.coeffs());
     let mut lines = Vec::new();
     for (i, (e, c)) in pp.terms().enumerate() {
         let inner = c.div(&common).expect("the common factor divides");

@@ -343,7 +343,7 @@ fn run_in<R: Real>(a: &Args, orders: &[u32], h: &[MPoly<Param>]) -> Result<Strin
 
 pub fn run(a: &Args) -> Result<Outcome, String> {
     if let Some(path) = &a.plot {
-        kamnf_plot::Format::of(path).map_err(|e| format!("--plot {e}"))?;
+        kamnf_plot::ImageFormat::of(path).map_err(|e| format!("--plot {e}"))?;
     }
     let orders = parse_orders(&a.orders)?;
     let n = (orders.iter().max().copied().unwrap_or(4) / 2).max(2);

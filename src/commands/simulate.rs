@@ -13,7 +13,7 @@ use kamnf_kirchhoff::experiments::{
 };
 use kamnf_kirchhoff::spectrum::critical;
 use kamnf_kirchhoff::Vehicle;
-use kamnf_plot::{save_both, Axis, Panel, Rule, Series};
+use kamnf_plot::{save_both, Axis, Panel, Rule, Curve};
 use serde::Serialize;
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -182,7 +182,7 @@ struct StabRun {
 /// Writes `dir/stem.svg` and `dir/stem.png`; the paths written.
 fn write_figure(dir: &str, stem: &str, f: &kamnf_plot::Figure) -> Result<Vec<String>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {dir}: {e}"))?;
-    save_both(f, std::path::Path::new(dir), stem)
+    Ok(save_both(f, std::path::Path::new(dir), stem)?)
 }
 
 fn collect<T>(v: Vec<Result<T, String>>) -> Result<Vec<T>, String> {
@@ -196,11 +196,11 @@ fn stabustab_figure(runs: &[(Labelled, RunResult)], fraction: f64) -> kamnf_plot
         ("em", "P_e = .5 (EM-region), eps = .1"),
     ] {
         let sel: Vec<&(Labelled, RunResult)> = runs.iter().filter(|r| r.0.panel == panel).collect();
-        let series = |f: &dyn Fn(&(f64, f64, f64)) -> f64| -> Vec<Series> {
+        let series = |f: &dyn Fn(&(f64, f64, f64)) -> f64| -> Vec<Curve> {
             sel.iter()
                 .map(|r| {
                     let pts = r.1.samples.iter().map(|s| (s.0, f(s))).collect();
-                    Series::line(&r.0.label, pts, 0.8)
+                    Curve::line(&r.0.label, pts, 0.8)
                 })
                 .collect()
         };
@@ -251,12 +251,12 @@ fn transition_figure(
         pe_c2 = c2.sqrt();
     }
     let pe_axis = || Axis::linear("P_e").range(0.0, PE_MAX);
-    let re_series = |pts: &[SpectrumPoint]| -> Vec<Series> {
+    let re_series = |pts: &[SpectrumPoint]| -> Vec<Curve> {
         (0..4)
             .map(|i| {
                 let label = if i == 0 { "Re lambda_i" } else { "" };
                 let p = pts.iter().map(|p| (p.pe, p.eigenvalues[i].re)).collect();
-                Series::dots(label, p, 1.6)
+                Curve::dots(label, p, 1.6)
             })
             .collect()
     };
@@ -299,7 +299,7 @@ fn transition_figure(
             title: format!("max r over the run, eps = {eps}"),
             x: pe_axis(),
             y: Axis::linear("max r").range(0.0, 0.55),
-            series: vec![Series::line("max r", pts, 0.8)],
+            series: vec![Curve::line("max r", pts, 0.8)],
             rules: rules.clone(),
             ..Panel::default()
         });

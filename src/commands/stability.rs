@@ -8,7 +8,7 @@ use kamnf_kirchhoff::classify::{classify, Classification, Region, TwistDetermina
 use kamnf_kirchhoff::experiments::grid;
 use kamnf_kirchhoff::spectrum::{critical, Equilibrium};
 use kamnf_kirchhoff::Vehicle;
-use kamnf_plot::{Axis, Figure, Panel, Rule, Series};
+use kamnf_plot::{Axis, Figure, Panel, Rule, Curve};
 use serde::Serialize;
 
 #[derive(clap::Args, Clone, Debug)]
@@ -152,7 +152,7 @@ fn plot(pts: &[(f64, Classification)], v: &Vehicle, se: f64) -> Figure {
             .map(|x| (x.0, y))
             .collect();
         if !p.is_empty() {
-            regions.push(Series::dots(r.name(), p, 1.6));
+            regions.push(Curve::dots(r.name(), p, 1.6));
         }
     }
     let mut rules = Vec::new();
@@ -177,7 +177,7 @@ fn plot(pts: &[(f64, Classification)], v: &Vehicle, se: f64) -> Figure {
         ..Panel::default()
     };
     let eig = |f: &dyn Fn(&Classification) -> f64, label: &str| {
-        Series::line(label, pts.iter().map(|x| (x.0, f(&x.1))).collect(), 0.8)
+        Curve::line(label, pts.iter().map(|x| (x.0, f(&x.1))).collect(), 0.8)
     };
     let bottom = Panel {
         title: "spectrum at q = p = 0, eq. (redevals)".into(),
@@ -207,7 +207,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     if let Some(s) = &a.sweep_pe {
         let (lo, hi, n) = parse_sweep(s)?;
         if let Some(file) = &a.plot {
-            kamnf_plot::Format::of(std::path::Path::new(file))
+            kamnf_plot::ImageFormat::of(std::path::Path::new(file))
                 .map_err(|e| format!("--plot {e}"))?;
         }
         let mut pts = Vec::new();

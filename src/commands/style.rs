@@ -1,53 +1,11 @@
 //! The paper's way of writing normal-form coefficients: a common factor pulled out of each
-//! H_{2k} (integer content, powers of f1+f2 and f1-f2), and each remaining coefficient
+//! H_{2k} (`Param::common_factor`: integer content, powers of f1+f2 and f1-f2), and each remaining coefficient
 //! collected in powers of mu, e.g. `H4 = 8(f1+f2)^3 (A20 w1^2 + ...)`, with
 //! `A30 = 2(f1+f2)^2 mu^2 - 2(f1+f2)(3f1+f2) mu f2 + ...`.
 
 use kamnf_poly::mpoly::latex_name;
 use kamnf_poly::{MPoly, Param, ParamSpace, Rat, Ring, Show, Style};
 use std::sync::Arc;
-
-/// `c = common * inner_c` for every coefficient `c`; `common` is a rational times a product
-/// of designated factors, as large as possible.
-pub fn common_factor(coeffs: &[Param]) -> Param {
-    let Some(space) = coeffs.iter().find_map(|c| c.space().cloned()) else {
-        return Param::one();
-    };
-    let fs: Vec<_> = coeffs
-        .iter()
-        .filter(|c| !c.is_zero())
-        .map(|c| c.factored())
-        .collect();
-    if fs.is_empty() {
-        return Param::one();
-    }
-    let mut content = fs[0].content.abs();
-    for f in &fs[1..] {
-        content = rat_gcd(&content, &f.content);
-    }
-    if fs.iter().all(|f| f.content.is_negative()) {
-        content = content.neg();
-    }
-    let mut common = Param::from_rat(content);
-    for j in 0..space.factors().len() {
-        let up = fs
-            .iter()
-            .map(|f| f.up.get(j).copied().unwrap_or(0))
-            .min()
-            .unwrap_or(0);
-        let down = fs
-            .iter()
-            .map(|f| f.down.get(j).copied().unwrap_or(0))
-            .max()
-            .unwrap_or(0);
-        common = common.mul(&space.factor(j).pow(up)).div_factor(j, down);
-    }
-    common
-}
-
-fn rat_gcd(a: &Rat, b: &Rat) -> Rat {
-    Rat::new(a.numer().gcd(&b.numer()), a.denom().lcm(&b.denom())).expect("non-zero lcm")
-}
 
 /// A coefficient written out: its sign, and its terms (one line each, when long).
 pub struct Collected {

@@ -95,7 +95,7 @@ pub fn figure(series: &[Series], title: &str) -> Figure {
         });
         p.rules.push(rule);
         p.series.push(
-            kamnf_plot::Series::line(&format!("2i = {}", s.order), pts, 2.0)
+            kamnf_plot::Curve::line(&format!("2i = {}", s.order), pts, 2.0)
                 .with_markers(3.5)
                 .with_color(c),
         );

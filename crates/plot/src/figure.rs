@@ -174,11 +174,11 @@ pub struct Stroke {
     pub dash: Option<(f64, f64)>,
 }
 
-/// One data series: a polyline through its points, markers at them, or both. Points that
+/// One curve (a data series): a polyline through its points, markers at them, or both. Points that
 /// are not finite (or not positive on a log10 axis) are left out; y values outside the y
 /// range are drawn on its edge (so that they stay visible), x values are not moved.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Series {
+pub struct Curve {
     /// For [`Legend::Inside`]; an empty label takes its place in the legend but shows nothing.
     pub label: String,
     pub points: Vec<(f64, f64)>,
@@ -190,37 +190,37 @@ pub struct Series {
     pub markers: Option<f64>,
 }
 
-impl Series {
+impl Curve {
     /// A polyline of this width.
-    pub fn line(label: &str, points: Vec<(f64, f64)>, width: f64) -> Series {
-        Series {
+    pub fn line(label: &str, points: Vec<(f64, f64)>, width: f64) -> Curve {
+        Curve {
             label: label.into(),
             points,
             line: Some(width),
-            ..Series::default()
+            ..Curve::default()
         }
     }
 
     /// Dots of this radius.
-    pub fn dots(label: &str, points: Vec<(f64, f64)>, radius: f64) -> Series {
-        Series {
+    pub fn dots(label: &str, points: Vec<(f64, f64)>, radius: f64) -> Curve {
+        Curve {
             label: label.into(),
             points,
             markers: Some(radius),
-            ..Series::default()
+            ..Curve::default()
         }
     }
 
     /// Also dots of this radius.
-    pub fn with_markers(self, radius: f64) -> Series {
-        Series {
+    pub fn with_markers(self, radius: f64) -> Curve {
+        Curve {
             markers: Some(radius),
             ..self
         }
     }
 
-    pub fn with_color(self, c: Color) -> Series {
-        Series {
+    pub fn with_color(self, c: Color) -> Curve {
+        Curve {
             color: Some(c),
             ..self
         }
@@ -302,7 +302,7 @@ pub struct Panel {
     pub title: String,
     pub x: Axis,
     pub y: Axis,
-    pub series: Vec<Series>,
+    pub series: Vec<Curve>,
     pub rules: Vec<Rule>,
     pub legend: Legend,
 }
@@ -462,11 +462,14 @@ impl Figure {
     }
 
     /// Writes the figure to `path` as SVG or PNG, by the extension (`.svg`, `.png`).
-    pub fn save(&self, path: &std::path::Path) -> Result<(), String> {
-        let bytes = match crate::Format::of(path)? {
-            crate::Format::Svg => self.svg().into_bytes(),
-            crate::Format::Png => self.png(),
+    pub fn save(&self, path: &std::path::Path) -> Result<(), crate::Error> {
+        let bytes = match crate::ImageFormat::of(path)? {
+            crate::ImageFormat::Svg => self.svg().into_bytes(),
+            crate::ImageFormat::Png => self.png(),
         };
-        std::fs::write(path, bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))
+        std::fs::write(path, bytes).map_err(|source| crate::Error::Write {
+            path: path.to_path_buf(),
+            source,
+        })
     }
 }

@@ -2,7 +2,7 @@
 //! data-to-page mapping, every text's place. Both writers draw the same list.
 
 use crate::figure::{
-    Anchor, Axis, Color, Figure, Legend, Panel, Range, Rect, RuleAt, Scale, Series, Stroke, Ticks,
+    Anchor, Axis, Color, Figure, Legend, Panel, Range, Rect, RuleAt, Scale, Curve, Stroke, Ticks,
 };
 
 /// Text of a primitive: baseline at `y`; `vertical`: rotated by -90 degrees about (x, y)
@@ -74,7 +74,7 @@ fn axis_value(scale: Scale, v: f64) -> Option<f64> {
 }
 
 /// The drawable points of a series, on the axes' scales.
-fn drawable(p: &Panel, s: &Series) -> Vec<(f64, f64)> {
+fn drawable(p: &Panel, s: &Curve) -> Vec<(f64, f64)> {
     s.points
         .iter()
         .filter_map(|&(x, y)| Some((axis_value(p.x.scale, x)?, axis_value(p.y.scale, y)?)))
@@ -524,7 +524,7 @@ mod tests {
         let p = Panel {
             x: Axis::log10("x"),
             y: Axis::linear("y"),
-            series: vec![Series::line(
+            series: vec![Curve::line(
                 "",
                 vec![
                     (0.0, 1.0),
@@ -580,7 +580,7 @@ mod tests {
         f.panels.push(Panel {
             area: Rect::new(10.0, 10.0, 80.0, 80.0),
             y: Axis::linear("").range(0.0, 1.0),
-            series: vec![Series::dots("", vec![(0.0, 5.0), (1.0, -5.0)], 1.0)],
+            series: vec![Curve::dots("", vec![(0.0, 5.0), (1.0, -5.0)], 1.0)],
             ..Panel::default()
         });
         let c: Vec<(f64, f64)> = layout(&f)

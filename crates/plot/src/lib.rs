@@ -4,12 +4,12 @@
 //! [`font`], [`png`]), without dependencies. Both outputs are the same bytes on every run.
 //!
 //! ```
-//! use kamnf_plot::{Axis, Figure, Panel, Series};
+//! use kamnf_plot::{Axis, Curve, Figure, Panel};
 //! let p = Panel {
 //!     title: "r(t)".into(),
 //!     x: Axis::linear("t"),
 //!     y: Axis::linear("r").range(0.0, 1.0),
-//!     series: vec![Series::line("k = 1", vec![(0.0, 0.1), (1.0, 0.5), (2.0, 0.3)], 0.8)],
+//!     series: vec![Curve::line("k = 1", vec![(0.0, 0.1), (1.0, 0.5), (2.0, 0.3)], 0.8)],
 //!     ..Panel::default()
 //! };
 //! let f = Figure::grid("one panel", vec![p], 1);
@@ -27,49 +27,66 @@ pub mod svg;
 
 pub use figure::{
     palette, Anchor, Axis, Color, Figure, Key, Legend, Panel, Range, Rect, Rule, RuleAt, Scale,
-    Series, Stroke, Text, Theme, Ticks,
+    Curve, Stroke, Text, Theme, Ticks,
 };
 
 /// PNG pixels per figure unit (the PNG is twice the SVG's nominal size, for legible text).
 pub const PNG_SCALE: u32 = 2;
 
-/// The file formats, chosen by the extension of the file name.
+/// What can go wrong saving a figure.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A file name that ends in neither `.svg` nor `.png`.
+    #[error("{}: unknown plot format (the file name must end in .svg or .png)", .0.display())]
+    UnknownFormat(std::path::PathBuf),
+    #[error("cannot write {}: {source}", path.display())]
+    Write {
+        path: std::path::PathBuf,
+        source: std::io::Error,
+    },
+}
+
+/// For callers that carry messages (the command line): the message.
+impl From<Error> for String {
+    fn from(e: Error) -> String {
+        e.to_string()
+    }
+}
+
+/// The image file formats, chosen by the extension of the file name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Format {
+pub enum ImageFormat {
     Svg,
     Png,
 }
 
-impl Format {
+impl ImageFormat {
     /// `.svg` or `.png` (any case); anything else is an error naming the file.
-    pub fn of(path: &std::path::Path) -> Result<Format, String> {
+    pub fn of(path: &std::path::Path) -> Result<ImageFormat, Error> {
         let ext = path
             .extension()
             .and_then(|e| e.to_str())
             .map(|e| e.to_ascii_lowercase());
         match ext.as_deref() {
-            Some("svg") => Ok(Format::Svg),
-            Some("png") => Ok(Format::Png),
-            _ => Err(format!(
-                "{}: unknown plot format (the file name must end in .svg or .png)",
-                path.display()
-            )),
+            Some("svg") => Ok(ImageFormat::Svg),
+            Some("png") => Ok(ImageFormat::Png),
+            _ => Err(Error::UnknownFormat(path.to_path_buf())),
         }
     }
 
     /// The extension, without the dot.
     pub fn ext(self) -> &'static str {
         match self {
-            Format::Svg => "svg",
-            Format::Png => "png",
+            ImageFormat::Svg => "svg",
+            ImageFormat::Png => "png",
         }
     }
 }
 
 /// Writes `f` as `dir/stem.svg` and `dir/stem.png`; the paths written, in that order.
-pub fn save_both(f: &Figure, dir: &std::path::Path, stem: &str) -> Result<Vec<String>, String> {
+pub fn save_both(f: &Figure, dir: &std::path::Path, stem: &str) -> Result<Vec<String>, Error> {
     let mut out = Vec::new();
-    for fmt in [Format::Svg, Format::Png] {
+    for fmt in [ImageFormat::Svg, ImageFormat::Png] {
         let p = dir.join(format!("{stem}.{}", fmt.ext()));
         f.save(&p)?;
         out.push(p.display().to_string());
@@ -84,10 +101,12 @@ mod tests {
 
     #[test]
     fn the_extension_chooses_the_format() {
-        assert_eq!(Format::of(Path::new("a/b.svg")), Ok(Format::Svg));
-        assert_eq!(Format::of(Path::new("b.PNG")), Ok(Format::Png));
+        assert_eq!(ImageFormat::of(Path::new("a/b.svg")).unwrap(), ImageFormat::Svg);
+        assert_eq!(ImageFormat::of(Path::new("b.PNG")).unwrap(), ImageFormat::Png);
         for bad in ["b.pdf", "b", "svg", "b.svg.gz"] {
-            let e = Format::of(Path::new(bad)).unwrap_err();
+            let e = ImageFormat::of(Path::new(bad)).unwrap_err();
+            assert!(matches!(&e, Error::UnknownFormat(p) if p == Path::new(bad)));
+            let e = e.to_string();
             assert!(e.starts_with(bad) && e.contains(".svg or .png"), "{e}");
             assert_eq!(e.lines().count(), 1);
         }

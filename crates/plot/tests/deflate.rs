@@ -100,7 +100,7 @@ fn plot_rows_round_trip_and_compress() {
         "rows",
         vec![kamnf_plot::Panel {
             title: "sin".into(),
-            series: vec![kamnf_plot::Series::line(
+            series: vec![kamnf_plot::Curve::line(
                 "sin t",
                 (0..200)
                     .map(|i| (i as f64 / 20.0, (i as f64 / 20.0).sin()))

@@ -3,7 +3,7 @@
 
 mod common;
 use common::decode;
-use kamnf_plot::{Axis, Color, Figure, Panel, Rect, Rule, Series};
+use kamnf_plot::{Axis, Color, Figure, Panel, Rect, Rule, Curve};
 
 const RED: [u8; 3] = [255, 0, 0];
 const BLUE: [u8; 3] = [0, 0, 255];
@@ -19,8 +19,8 @@ fn small(title: &str) -> Figure {
         x: Axis::linear("x").range(0.0, 10.0),
         y: Axis::linear("y").range(0.0, 10.0),
         series: vec![
-            Series::line("", vec![(0.0, 5.0), (10.0, 5.0)], 2.0).with_color(Color::rgb(255, 0, 0)),
-            Series::dots("", vec![(5.0, 8.0)], 4.0).with_color(Color::rgb(0, 0, 255)),
+            Curve::line("", vec![(0.0, 5.0), (10.0, 5.0)], 2.0).with_color(Color::rgb(255, 0, 0)),
+            Curve::dots("", vec![(5.0, 8.0)], 4.0).with_color(Color::rgb(0, 0, 255)),
         ],
         rules: vec![Rule::vertical(2.5, "")],
         ..Panel::default()
@@ -107,7 +107,7 @@ fn a_multi_panel_figure_is_small_on_disk() {
         title: format!("panel {k}"),
         x: Axis::linear("t"),
         y: Axis::linear("sin"),
-        series: vec![Series::line(
+        series: vec![Curve::line(
             "sin",
             (0..1500)
                 .map(|i| (i as f64, (k * i as f64 / 100.0).sin()))

@@ -1,13 +1,13 @@
 //! The SVG writer: well-formed, escaped, and the parts of the model in it.
 
-use kamnf_plot::{Axis, Figure, Legend, Panel, Rule, Series};
+use kamnf_plot::{Axis, Figure, Legend, Panel, Rule, Curve};
 
 fn panel() -> Panel {
     Panel {
         title: "r <t>".into(),
         x: Axis::linear("t"),
         y: Axis::linear("r"),
-        series: vec![Series::line(
+        series: vec![Curve::line(
             "a & b",
             vec![(0.0, 1.0), (1.0, 2.0), (2.0, f64::NAN)],
             0.8,
@@ -41,7 +41,7 @@ fn log_axes_and_the_right_legend() {
         area: kamnf_plot::Rect::new(80.0, 40.0, 430.0, 380.0),
         x: Axis::log10("eps"),
         y: Axis::log10("err").decades(),
-        series: vec![Series::line("", vec![(1e-4, 1e-12), (1e-3, 1e-4)], 2.0)],
+        series: vec![Curve::line("", vec![(1e-4, 1e-12), (1e-3, 1e-4)], 2.0)],
         rules: vec![Rule::slope((1e-4, 1e-12), 8.0, kamnf_plot::palette(0))],
         legend: Legend::Right(vec![kamnf_plot::Key {
             label: "2i = 8".into(),
@@ -74,7 +74,7 @@ fn log_axes_and_the_right_legend() {
 fn the_inside_legend_avoids_the_data() {
     // data in the top left corner: the legend goes to the top right
     let p = Panel {
-        series: vec![Series::line(
+        series: vec![Curve::line(
             "label",
             (0..100)
                 .map(|i| (i as f64, if i < 30 { 10.0 } else { 0.0 }))

@@ -244,6 +244,46 @@ impl Param {
 
     /// The factored form `c * prod f_k^{a_k} * rest / prod f_k^{b_k}`: rational content `c`,
     /// designated factors pulled out of the numerator, `rest` primitive.
+    /// The largest common factor of `coeffs` that is a rational times a product of powers of
+    /// designated factors: `c = common * inner_c` for every `c`, the inner contents coprime
+    /// integers, no designated factor left in every inner numerator, and no designated
+    /// denominator in any. Negative when every coefficient's content is (so that a sum
+    /// pulled out of it starts with a plus). One for no non-zero coefficients.
+    pub fn common_factor(coeffs: &[Param]) -> Param {
+        let Some(space) = coeffs.iter().find_map(|c| c.space().cloned()) else {
+            return Param::one();
+        };
+        let fs: Vec<_> = coeffs
+            .iter()
+            .filter(|c| !c.is_zero())
+            .map(|c| c.factored())
+            .collect();
+        if fs.is_empty() {
+            return Param::one();
+        }
+        let mut content = fs[0].content.abs();
+        for f in &fs[1..] {
+            content = content.gcd(&f.content);
+        }
+        if fs.iter().all(|f| f.content.is_negative()) {
+            content = content.neg();
+        }
+        let mut common = Param::from_rat(content);
+        for j in 0..space.factors().len() {
+            let up = fs
+                .iter()
+                .map(|f| f.up.get(j).copied().unwrap_or(0))
+                .min()
+                .unwrap_or(0);
+            let down = fs
+                .iter()
+                .map(|f| f.down.get(j).copied().unwrap_or(0))
+                .max()
+                .unwrap_or(0);
+            common = common.mul(&space.factor(j).pow(up)).div_factor(j, down);
+        }
+        common
+    }
     pub fn factored(&self) -> Factored {
         let (c, mut rest) = self.num.primitive();
         let mut up = Vec::new();
@@ -490,6 +530,50 @@ mod tests {
             Err(Error::DivisionByZero(_))
         ));
         assert!((x.eval_f64(&[3.0, 1.0, 0.0]).unwrap() - 0.75).abs() < 1e-15);
+    }
+
+    #[test]
+    fn common_factor_is_the_largest() {
+        let s = s();
+        let p = |t: &str| crate::parse::parse_param(&s, t).unwrap();
+        let cs = [
+            p("6*(a1 + a2)^3*nu/(a1 - a2)"),
+            p("-9/2*(a1 + a2)^2*(a1 - a2)*a1"),
+            Param::zero(),
+            p("15*(a1 + a2)^4/(a1 - a2)^2"),
+        ];
+        let common = Param::common_factor(&cs);
+        assert_eq!(common, p("3/2*(a1 + a2)^2/(a1 - a2)^2"));
+        // naive check of maximality: every quotient has no designated denominator, the
+        // integer contents of the quotients are coprime, and no factor divides them all
+        let qs: Vec<Param> = cs.iter().map(|c| c.div(&common).unwrap()).collect();
+        assert!(qs.iter().all(|q| q.denom_exps().iter().all(|&e| e == 0)));
+        let g = qs
+            .iter()
+            .filter(|q| !q.is_zero())
+            .fold(Rat::zero(), |g, q| g.gcd(&q.factored().content));
+        assert_eq!(g, Rat::one());
+        for j in 0..2 {
+            assert!(qs.iter().any(|q| !q.is_zero() && q.factored().up[j] == 0));
+        }
+        // all negative: the sign is pulled out too
+        let neg = [cs[0].neg(), cs[1].clone(), cs[3].neg()];
+        assert_eq!(Param::common_factor(&neg), common.neg());
+        assert_eq!(Param::common_factor(&[Param::zero()]), Param::one());
+        assert_eq!(Param::common_factor(&[]), Param::one());
+    }
+
+    #[test]
+    fn rational_gcd_against_the_definition() {
+        let r = |t: &str| t.parse::<Rat>().unwrap();
+        for (a, b, g) in [("4/9", "-10/3", "2/9"), ("0", "-5/7", "5/7"), ("3", "5", "1")] {
+            let got = r(a).gcd(&r(b));
+            assert_eq!(got, r(g), "{a} {b}");
+            // the quotients are coprime integers
+            let (qa, qb) = (r(a).div(&got).unwrap(), r(b).div(&got).unwrap());
+            assert!(qa.denom().is_one() && qb.denom().is_one());
+            assert!(qa.numer().gcd(&qb.numer()).is_one());
+        }
     }
 
     #[test]

@@ -178,6 +178,12 @@ impl Rat {
             Some(p)
         }
     }
+    /// The largest rational `g >= 0` with `self / g` and `o / g` both integers: the gcd of
+    /// the numerators over the lcm of the denominators (`gcd(0, x) = |x|`).
+    pub fn gcd(&self, o: &Rat) -> Rat {
+        Rat::new(self.numer().gcd(&o.numer()), self.denom().lcm(&o.denom()))
+            .expect("the lcm of denominators is positive")
+    }
     /// Multiplies by an integer.
     pub fn mul_int(&self, k: &Int) -> Rat {
         Ring::mul(self, &Rat::from_int(k.clone()))

@@ -117,7 +117,6 @@ pub fn numerator_and_den(p: &Param) -> (MPoly<Rat>, [u32; 2]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kamnf_poly::ParamSpace;
 
     #[test]
     fn homogeneity_and_restriction() {
