@@ -185,8 +185,8 @@ fn write_figure(dir: &str, stem: &str, f: &kamnf_plot::Figure) -> Result<Vec<Str
     Ok(save_both(f, std::path::Path::new(dir), stem)?)
 }
 
-fn collect<T>(v: Vec<Result<T, String>>) -> Result<Vec<T>, String> {
-    v.into_iter().collect()
+fn collect<T>(v: Vec<Result<T, kamnf_kirchhoff::Error>>) -> Result<Vec<T>, String> {
+    Ok(v.into_iter().collect::<Result<_, _>>()?)
 }
 
 fn stabustab_figure(runs: &[(Labelled, RunResult)], fraction: f64) -> kamnf_plot::Figure {

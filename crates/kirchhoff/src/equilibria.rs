@@ -4,6 +4,7 @@
 
 use crate::dissipation::Dissipation;
 use crate::hamiltonian::{Kirchhoff, State};
+use crate::error::Error;
 use crate::spectrum::Cx;
 
 /// The full vector field X_H + eps R of eq. (simulatedthis).
@@ -64,12 +65,17 @@ pub fn solve(mut a: [[f64; 4]; 4], mut b: [f64; 4]) -> Option<[f64; 4]> {
 }
 
 /// Newton's method for X_H + eps R = 0 from `start`.
-pub fn newton(m: &Kirchhoff, eps: f64, start: State) -> Result<State, String> {
+pub fn newton(m: &Kirchhoff, eps: f64, start: State) -> Result<State, Error> {
     newton_with(m, eps, Dissipation::Dvf2, start)
 }
 
 /// Newton's method for X_H + eps D = 0 from `start`.
-pub fn newton_with(m: &Kirchhoff, eps: f64, d: Dissipation, start: State) -> Result<State, String> {
+pub fn newton_with(
+    m: &Kirchhoff,
+    eps: f64,
+    d: Dissipation,
+    start: State,
+) -> Result<State, Error> {
     let mut x = start;
     for _ in 0..50 {
         let f = full_field_with(m, eps, d, x);
@@ -78,19 +84,19 @@ pub fn newton_with(m: &Kirchhoff, eps: f64, d: Dissipation, start: State) -> Res
             return Ok(x);
         }
         let j = jacobian(|y| full_field_with(m, eps, d, y), x, 1e-4);
-        let dx = solve(j, f.map(|v| -v)).ok_or("singular Jacobian in Newton's method")?;
+        let dx = solve(j, f.map(|v| -v)).ok_or(Error::Newton("singular Jacobian in Newton's method"))?;
         for i in 0..4 {
             x[i] += dx[i];
         }
         if !x.iter().all(|v| v.is_finite()) || Kirchhoff::radius(x) >= 1.0 {
-            return Err("Newton's method left the chart".into());
+            return Err(Error::Newton("Newton's method left the chart"));
         }
     }
     let f = full_field_with(m, eps, d, x);
     if f.iter().all(|v| v.abs() < 1e-11) {
         Ok(x)
     } else {
-        Err("Newton's method did not converge".into())
+        Err(Error::Newton("Newton's method did not converge"))
     }
 }
 
@@ -170,13 +176,13 @@ pub struct Persisting {
 }
 
 /// The equilibrium persisting from q = p = 0 (Newton from the origin) and its spectrum.
-pub fn persisting(m: &Kirchhoff, eps: f64) -> Result<Persisting, String> {
+pub fn persisting(m: &Kirchhoff, eps: f64) -> Result<Persisting, Error> {
     persisting_with(m, eps, Dissipation::Dvf2)
 }
 
 /// [`persisting`] with the chosen dissipation field (its zeros are those of X_H for both
 /// fields, since each vanishes where grad_p H = 0).
-pub fn persisting_with(m: &Kirchhoff, eps: f64, d: Dissipation) -> Result<Persisting, String> {
+pub fn persisting_with(m: &Kirchhoff, eps: f64, d: Dissipation) -> Result<Persisting, Error> {
     let x = newton_with(m, eps, d, [0.0; 4])?;
     let j = jacobian(|y| full_field_with(m, eps, d, y), x, 1e-3);
     Ok(Persisting {

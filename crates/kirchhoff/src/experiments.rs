@@ -7,6 +7,7 @@ use crate::dissipation::Dissipation;
 use crate::equilibria::persisting_with;
 use crate::hamiltonian::{Kirchhoff, State};
 use crate::params::Vehicle;
+use crate::error::Error;
 use crate::spectrum::{Cx, Equilibrium};
 use crate::splitting::Splitting;
 use serde::Serialize;
@@ -55,9 +56,12 @@ pub struct RunSpec {
 
 impl RunSpec {
     /// Checks what a user can get wrong: dt > 0, r < 1, eps >= 0, finite values.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), Error> {
         if !(self.dt > 0.0 && self.dt.is_finite()) {
-            return Err(format!("time step {} is not positive", self.dt));
+            return Err(Error::Invalid(format!(
+                "time step {} is not positive",
+                self.dt
+            )));
         }
         for (n, v) in [
             ("S_e", self.se),
@@ -67,20 +71,20 @@ impl RunSpec {
             ("nu1", self.nu1),
         ] {
             if !v.is_finite() {
-                return Err(format!("{n} = {v} is not a finite number"));
+                return Err(Error::Invalid(format!("{n} = {v} is not a finite number")));
             }
         }
         if self.eps < 0.0 {
-            return Err(format!(
+            return Err(Error::Invalid(format!(
                 "eps = {} is negative: eps R of eq. (dvf2) dissipates only for eps >= 0",
                 self.eps
-            ));
+            )));
         }
         if self.q1.abs() >= 1.0 {
-            return Err(format!(
+            return Err(Error::Invalid(format!(
                 "initial r = |q1| = {} is outside the chart r < 1 of eq. (HamRed)",
                 self.q1.abs()
-            ));
+            )));
         }
         Ok(())
     }
@@ -108,7 +112,7 @@ pub struct RunResult {
 }
 
 /// Runs one simulation; `counter` is advanced by the steps done (for progress reports).
-pub fn run(v: &Vehicle, spec: &RunSpec, counter: &AtomicU64) -> Result<RunResult, String> {
+pub fn run(v: &Vehicle, spec: &RunSpec, counter: &AtomicU64) -> Result<RunResult, Error> {
     spec.validate()?;
     let model = spec.model(v);
     let stepper = Splitting::with_dissipation(model, spec.dt, spec.eps, spec.dissipation);
@@ -130,11 +134,11 @@ pub fn run(v: &Vehicle, spec: &RunSpec, counter: &AtomicU64) -> Result<RunResult
         // NaN (a flow left the chart) also fails this test
         if r2.is_nan() || r2 > STOP_R * STOP_R {
             if !r2.is_finite() || x.iter().any(|v| !v.is_finite()) {
-                return Err(format!(
+                return Err(Error::Simulation(format!(
                     "the solution left the chart r < 1 at t = {} (P_e = {})",
                     n as f64 * spec.dt,
                     spec.pe
-                ));
+                )));
             }
             max_r = max_r.max(r2.sqrt());
             stopped_at = Some(n as f64 * spec.dt);
@@ -177,11 +181,11 @@ pub fn run_all(
     specs: &[RunSpec],
     threads: usize,
     counter: &AtomicU64,
-) -> Vec<Result<RunResult, String>> {
+) -> Vec<Result<RunResult, Error>> {
     let mut order: Vec<usize> = (0..specs.len()).collect();
     order.sort_by_key(|&i| std::cmp::Reverse(specs[i].steps));
     let next = AtomicUsize::new(0);
-    let results: Vec<std::sync::Mutex<Option<Result<RunResult, String>>>> =
+    let results: Vec<std::sync::Mutex<Option<Result<RunResult, Error>>>> =
         specs.iter().map(|_| std::sync::Mutex::new(None)).collect();
     std::thread::scope(|s| {
         for _ in 0..threads.max(1) {
@@ -201,7 +205,7 @@ pub fn run_all(
             m.into_inner()
                 .ok()
                 .flatten()
-                .unwrap_or_else(|| Err("a worker thread failed".into()))
+                .unwrap_or_else(|| Err(Error::Simulation("a worker thread failed".into())))
         })
         .collect()
 }
@@ -332,7 +336,7 @@ pub fn spectrum_sweep(
     pes: &[f64],
     eps: f64,
     nu1: f64,
-) -> (Vec<SpectrumPoint>, Vec<(f64, String)>) {
+) -> (Vec<SpectrumPoint>, Vec<(f64, Error)>) {
     spectrum_sweep_with(v, pes, eps, nu1, Dissipation::Dvf2)
 }
 
@@ -343,7 +347,7 @@ pub fn spectrum_sweep_with(
     eps: f64,
     nu1: f64,
     d: Dissipation,
-) -> (Vec<SpectrumPoint>, Vec<(f64, String)>) {
+) -> (Vec<SpectrumPoint>, Vec<(f64, Error)>) {
     let mut ok = Vec::new();
     let mut failed = Vec::new();
     for &pe in pes {

@@ -35,6 +35,7 @@ pub mod classify;
 pub mod dissipation;
 pub mod dual;
 pub mod equilibria;
+pub mod error;
 pub mod experiments;
 pub mod hamiltonian;
 pub mod paper;
@@ -42,4 +43,5 @@ pub mod params;
 pub mod spectrum;
 pub mod splitting;
 
+pub use error::Error;
 pub use params::Vehicle;

@@ -1,6 +1,7 @@
 //! Physical parameters of the Kirchhoff model, the assumptions of eq. (param) and the
 //! combinations F_p, F_q, F_l of eq. (Fdef).
 
+use crate::error::Error;
 use serde::Serialize;
 
 /// The vehicle: added inertia I = diag(I1, I1, I3), added mass M = diag(M1, M1, M3), mass m,
@@ -24,7 +25,7 @@ pub struct Vehicle {
 impl Vehicle {
     /// Checks eq. (param): I1 > 0, I3 > 0, M1 > 0, M3 > 0, I1 M1 - m^2 l^2 > 0 (and that every
     /// value is finite).
-    pub fn new(i1: f64, i3: f64, m1: f64, m3: f64, m: f64, l: f64, g: f64) -> Result<Self, String> {
+    pub fn new(i1: f64, i3: f64, m1: f64, m3: f64, m: f64, l: f64, g: f64) -> Result<Self, Error> {
         let v = Vehicle {
             i1,
             i3,
@@ -44,19 +45,21 @@ impl Vehicle {
             ("g", g),
         ] {
             if !x.is_finite() {
-                return Err(format!("{name} = {x} is not a finite number"));
+                return Err(Error::Invalid(format!("{name} = {x} is not a finite number")));
             }
         }
         for (name, x) in [("I1", i1), ("I3", i3), ("M1", m1), ("M3", m3)] {
             if x <= 0.0 {
-                return Err(format!("{name} = {x} violates eq. (param): {name} > 0"));
+                return Err(Error::Invalid(format!(
+                    "{name} = {x} violates eq. (param): {name} > 0"
+                )));
             }
         }
         let det = v.det();
         if det <= 0.0 || !det.is_finite() {
-            return Err(format!(
+            return Err(Error::Invalid(format!(
                 "I1*M1 - m^2*l^2 = {det} violates eq. (param): I1 M1 - m^2 l^2 > 0"
-            ));
+            )));
         }
         Ok(v)
     }
@@ -119,7 +122,7 @@ mod tests {
         assert!(Vehicle::new(4.0, 1.0, 1.0, 0.0, 1.0, 1.0, 1.0).is_err());
         // I1 M1 = 4 = m^2 l^2
         let e = Vehicle::new(4.0, 1.0, 1.0, 0.5, 2.0, 1.0, 1.0).unwrap_err();
-        assert!(e.contains("I1 M1 - m^2 l^2 > 0"), "{e}");
+        assert!(matches!(&e, Error::Invalid(m) if m.contains("I1 M1 - m^2 l^2 > 0")), "{e}");
         assert!(Vehicle::new(4.0, 1.0, 1.0, 0.5, f64::NAN, 1.0, 1.0).is_err());
         // top heavy (l < 0) is allowed
         assert!(Vehicle::new(4.0, 1.0, 1.0, 0.5, 1.0, -1.0, 1.0).is_ok());

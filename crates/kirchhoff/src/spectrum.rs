@@ -1,6 +1,7 @@
 //! The spectrum of the linearisation at q = p = 0 (eq. redevals), the constants C1, C2 of
 //! Section "Simulations" and the critical values of P_e.
 
+use crate::error::Error;
 use crate::params::Vehicle;
 use serde::Serialize;
 
@@ -28,12 +29,12 @@ pub struct Equilibrium {
 }
 
 impl Equilibrium {
-    pub fn new(vehicle: Vehicle, se: f64, pe: f64) -> Result<Self, String> {
+    pub fn new(vehicle: Vehicle, se: f64, pe: f64) -> Result<Self, Error> {
         if !se.is_finite() {
-            return Err(format!("S_e = {se} is not a finite number"));
+            return Err(Error::Invalid(format!("S_e = {se} is not a finite number")));
         }
         if !pe.is_finite() {
-            return Err(format!("P_e = {pe} is not a finite number"));
+            return Err(Error::Invalid(format!("P_e = {pe} is not a finite number")));
         }
         Ok(Equilibrium { vehicle, se, pe })
     }
