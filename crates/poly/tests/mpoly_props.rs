@@ -2123,3 +2123,23 @@ fn substitute_refuses_a_variable_the_ring_does_not_have() {
     let e = f.substitute(2, &g).unwrap_err().to_string();
     assert!(e.contains("#2") && e.contains("x, y"), "{e}");
 }
+
+#[test]
+fn try_operators_refuse_different_variables() {
+    let (v, w) = (Vars::new(&["x", "y"]).unwrap(), Vars::new(&["y", "x"]).unwrap());
+    let (x, y) = (MPoly::<Rat>::var(&v, 0), MPoly::<Rat>::var(&w, 0));
+    for r in [x.try_add(&y), x.try_sub(&y), x.try_mul(&y)] {
+        assert_eq!(
+            r.unwrap_err(),
+            kamnf_poly::Error::VariablesDiffer("x, y".into(), "y, x".into())
+        );
+    }
+    // same variables, or a constant on one side: the operators' values
+    let x2 = MPoly::<Rat>::var(&v, 1);
+    assert_eq!(x.try_add(&x2).unwrap(), &x + &x2);
+    assert_eq!(x.try_sub(&x2).unwrap(), &x - &x2);
+    assert_eq!(x.try_mul(&x2).unwrap(), &x * &x2);
+    let three = MPoly::<Rat>::constant(&w, Rat::from(3));
+    assert_eq!(x.try_mul(&three).unwrap(), x.scale(&Rat::from(3)));
+    assert_eq!(three.try_add(&x).unwrap().vars(), x.vars());
+}

@@ -279,21 +279,46 @@ impl<R: Ring> MPoly<R> {
             .max()
     }
 
-    /// The variables both operands share; constants adopt the other side's ring.
-    fn common_vars(&self, other: &Self) -> Arc<Vars> {
+    /// The variables both operands share; constants adopt the other side's ring. `None` for
+    /// two non-constant polynomials in different variables.
+    fn shared_vars(&self, other: &Self) -> Option<Arc<Vars>> {
         if Arc::ptr_eq(&self.vars, &other.vars) || self.vars == other.vars {
-            self.vars.clone()
+            Some(self.vars.clone())
         } else if self.is_constant() {
-            other.vars.clone()
+            Some(other.vars.clone())
         } else if other.is_constant() {
-            self.vars.clone()
+            Some(self.vars.clone())
         } else {
-            panic!(
-                "polynomials in different variables: [{}] and [{}]",
-                self.vars.names.join(", "),
-                other.vars.names.join(", ")
-            )
+            None
         }
+    }
+    fn vars_differ(&self, other: &Self) -> Error {
+        Error::VariablesDiffer(self.vars.names.join(", "), other.vars.names.join(", "))
+    }
+    /// [`Self::shared_vars`] for the operators, which panic on different variables: every
+    /// polynomial of a computation is built in the variable list the program fixes for it,
+    /// and input is read into that list (the parser's target carries it), so only a program
+    /// error mixes lists. Code that combines lists it did not build uses the `try_` forms.
+    fn common_vars(&self, other: &Self) -> Arc<Vars> {
+        match self.shared_vars(other) {
+            Some(v) => v,
+            None => panic!("{}", self.vars_differ(other)),
+        }
+    }
+    /// `self + other`, or an error when the variables differ.
+    pub fn try_add(&self, other: &Self) -> Result<Self, Error> {
+        self.shared_vars(other).ok_or_else(|| self.vars_differ(other))?;
+        Ok(self.merge(other, false))
+    }
+    /// `self - other`, or an error when the variables differ.
+    pub fn try_sub(&self, other: &Self) -> Result<Self, Error> {
+        self.shared_vars(other).ok_or_else(|| self.vars_differ(other))?;
+        Ok(self.merge(other, true))
+    }
+    /// `self * other`, or an error when the variables differ.
+    pub fn try_mul(&self, other: &Self) -> Result<Self, Error> {
+        self.shared_vars(other).ok_or_else(|| self.vars_differ(other))?;
+        Ok(self.mul(other))
     }
 
     fn merge(&self, other: &Self, negate: bool) -> Self {
