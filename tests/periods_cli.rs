@@ -84,7 +84,7 @@ fn deep_nesting_and_long_sign_runs_are_one_line_errors() {
     for (flag, v) in [("--f1", &parens), ("--mu", &signs)] {
         let err = assert_one_line_error(&["periods", flag, v]);
         assert!(
-            err.contains(&flag[..]) && err.contains("more than 200 levels") && err.len() < 300,
+            err.contains(flag) && err.contains("more than 200 levels") && err.len() < 300,
             "{err}"
         );
     }
@@ -93,7 +93,15 @@ fn deep_nesting_and_long_sign_runs_are_one_line_errors() {
 #[test]
 fn numbers_read_through_the_expression_reader() {
     let run = |extra: &[&str]| {
-        let mut args = vec!["periods", "--precision", "dd", "--eps", "0.0004", "--format", "json"];
+        let mut args = vec![
+            "periods",
+            "--precision",
+            "dd",
+            "--eps",
+            "0.0004",
+            "--format",
+            "json",
+        ];
         args.extend_from_slice(extra);
         let (code, out, err) = kamnf(&args);
         assert_eq!(code, 0, "{extra:?}: {err}");
@@ -102,13 +110,25 @@ fn numbers_read_through_the_expression_reader() {
     // the default f1 = sqrt(5)/2, mu = 1/2, typed in other notations: the same bytes
     let base = run(&[]);
     assert_eq!(run(&["--f1", "sqrt(5)/2", "--mu", "5e-1"]), base);
-    assert_eq!(run(&["--f1", "sqrt(1.25)", "--mu", "0.5"]).len(), base.len());
+    assert_eq!(
+        run(&["--f1", "sqrt(1.25)", "--mu", "0.5"]).len(),
+        base.len()
+    );
     assert_eq!(run(&["--f2", "1.0E0", "--q0", "5E-1,1"]), base);
     for (args, what) in [
         (&["periods", "--f1", "exp(1)"][..], "unknown function 'exp'"),
-        (&["periods", "--f1", "sqrt(-5)"], "sqrt of a negative number"),
-        (&["periods", "--mu", "1e999"], "'1e999' is not a finite number"),
-        (&["periods", "--f1", "3", "--f2", "1", "--mu", "2^-1"], "exponent"),
+        (
+            &["periods", "--f1", "sqrt(-5)"],
+            "sqrt of a negative number",
+        ),
+        (
+            &["periods", "--mu", "1e999"],
+            "'1e999' is not a finite number",
+        ),
+        (
+            &["periods", "--f1", "3", "--f2", "1", "--mu", "2^-1"],
+            "exponent",
+        ),
     ] {
         let err = assert_one_line_error(args);
         assert!(err.contains(what), "{args:?}: {err}");

@@ -30,7 +30,10 @@ fn json_keys_and_regions_at_numparams() {
     assert_eq!(em["eigenvalues"].as_array().unwrap().len(), 4);
     // complex numbers as {"re", "im"} objects (num-complex's own serde form is a pair)
     let z = &em["eigenvalues"][0];
-    assert!(z["re"].is_f64() && z["im"].is_f64() && z.as_object().unwrap().len() == 2, "{z}");
+    assert!(
+        z["re"].is_f64() && z["im"].is_f64() && z.as_object().unwrap().len() == 2,
+        "{z}"
+    );
     assert!(em["twist"].is_null());
 
     let gap = stability_json("1.5");

@@ -13,7 +13,7 @@ use kamnf_kirchhoff::experiments::{
 };
 use kamnf_kirchhoff::spectrum::critical;
 use kamnf_kirchhoff::Vehicle;
-use kamnf_plot::{save_both, Axis, Panel, Rule, Curve};
+use kamnf_plot::{save_both, Axis, Curve, Panel, Rule};
 use serde::Serialize;
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};

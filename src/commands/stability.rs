@@ -8,7 +8,7 @@ use kamnf_kirchhoff::classify::{classify, Classification, Region, TwistDetermina
 use kamnf_kirchhoff::experiments::grid;
 use kamnf_kirchhoff::spectrum::{critical, Equilibrium};
 use kamnf_kirchhoff::Vehicle;
-use kamnf_plot::{Axis, Figure, Panel, Rule, Curve};
+use kamnf_plot::{Axis, Curve, Figure, Panel, Rule};
 use serde::Serialize;
 
 #[derive(clap::Args, Clone, Debug)]

@@ -406,8 +406,7 @@ mod tests {
         let parts: Vec<MPoly<Rat>> = (0..=7)
             .map(|d| he.weighted_part(&[1, 1, 1, 0, 0], d))
             .collect();
-        let zparts: Vec<CdPoly> =
-            parts.iter().map(CdPoly::from_rat).collect();
+        let zparts: Vec<CdPoly> = parts.iter().map(CdPoly::from_rat).collect();
         let (qa, qg) = super::normalize(&parts, |p| p.scale(&r("1/4")));
         let (za, zg) = super::normalize(&zparts, |p| p.scale_frac(1, 4));
         for (x, y) in qa.iter().zip(&za).chain(qg.iter().zip(&zg)) {

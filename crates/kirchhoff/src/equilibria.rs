@@ -3,8 +3,8 @@
 //! Newton's method started at q = p = 0, and the spectrum of their linearisation.
 
 use crate::dissipation::Dissipation;
-use crate::hamiltonian::{Kirchhoff, State};
 use crate::error::Error;
+use crate::hamiltonian::{Kirchhoff, State};
 use crate::spectrum::Cx;
 
 /// The full vector field X_H + eps R of eq. (simulatedthis).
@@ -70,12 +70,7 @@ pub fn newton(m: &Kirchhoff, eps: f64, start: State) -> Result<State, Error> {
 }
 
 /// Newton's method for X_H + eps D = 0 from `start`.
-pub fn newton_with(
-    m: &Kirchhoff,
-    eps: f64,
-    d: Dissipation,
-    start: State,
-) -> Result<State, Error> {
+pub fn newton_with(m: &Kirchhoff, eps: f64, d: Dissipation, start: State) -> Result<State, Error> {
     let mut x = start;
     for _ in 0..50 {
         let f = full_field_with(m, eps, d, x);
@@ -84,7 +79,8 @@ pub fn newton_with(
             return Ok(x);
         }
         let j = jacobian(|y| full_field_with(m, eps, d, y), x, 1e-4);
-        let dx = solve(j, f.map(|v| -v)).ok_or(Error::Newton("singular Jacobian in Newton's method"))?;
+        let dx =
+            solve(j, f.map(|v| -v)).ok_or(Error::Newton("singular Jacobian in Newton's method"))?;
         for i in 0..4 {
             x[i] += dx[i];
         }
@@ -153,11 +149,11 @@ pub fn eigenvalues(a: &[[f64; 4]; 4]) -> [Cx; 4] {
             let mut s = Cx::new(0.0, 0.0);
             for (j, zj) in z.iter().enumerate() {
                 if j != i {
-                    s = s + Cx::new(1.0, 0.0) / (z[i] - *zj);
+                    s += Cx::new(1.0, 0.0) / (z[i] - *zj);
                 }
             }
             let w = ratio / (Cx::new(1.0, 0.0) - ratio * s);
-            z[i] = z[i] - w;
+            z[i] -= w;
             delta = delta.max(w.norm());
         }
         if delta < 1e-17 * scale {

@@ -5,9 +5,9 @@
 use crate::classify::{region, Region};
 use crate::dissipation::Dissipation;
 use crate::equilibria::persisting_with;
+use crate::error::Error;
 use crate::hamiltonian::{Kirchhoff, State};
 use crate::params::Vehicle;
-use crate::error::Error;
 use crate::spectrum::{Cx, Equilibrium};
 use crate::splitting::Splitting;
 use serde::Serialize;

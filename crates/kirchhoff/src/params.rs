@@ -45,7 +45,9 @@ impl Vehicle {
             ("g", g),
         ] {
             if !x.is_finite() {
-                return Err(Error::Invalid(format!("{name} = {x} is not a finite number")));
+                return Err(Error::Invalid(format!(
+                    "{name} = {x} is not a finite number"
+                )));
             }
         }
         for (name, x) in [("I1", i1), ("I3", i3), ("M1", m1), ("M3", m3)] {
@@ -122,7 +124,10 @@ mod tests {
         assert!(Vehicle::new(4.0, 1.0, 1.0, 0.0, 1.0, 1.0, 1.0).is_err());
         // I1 M1 = 4 = m^2 l^2
         let e = Vehicle::new(4.0, 1.0, 1.0, 0.5, 2.0, 1.0, 1.0).unwrap_err();
-        assert!(matches!(&e, Error::Invalid(m) if m.contains("I1 M1 - m^2 l^2 > 0")), "{e}");
+        assert!(
+            matches!(&e, Error::Invalid(m) if m.contains("I1 M1 - m^2 l^2 > 0")),
+            "{e}"
+        );
         assert!(Vehicle::new(4.0, 1.0, 1.0, 0.5, f64::NAN, 1.0, 1.0).is_err());
         // top heavy (l < 0) is allowed
         assert!(Vehicle::new(4.0, 1.0, 1.0, 0.5, 1.0, -1.0, 1.0).is_ok());

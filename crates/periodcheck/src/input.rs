@@ -91,7 +91,13 @@ mod tests {
         let d: DD = eval("sqrt(5)/2").unwrap();
         assert_eq!(d.to_fixed(30), "1.118033988749894848204586834366");
         // bit for bit what the digits give in the working precision
-        for s in ["0.1", "0.10", "-12345.678901234567890123456789", "1.5e-3", "7"] {
+        for s in [
+            "0.1",
+            "0.10",
+            "-12345.678901234567890123456789",
+            "1.5e-3",
+            "7",
+        ] {
             let want = DD::parse_decimal(s).unwrap();
             let got: DD = eval(s).unwrap();
             assert_eq!((got.hi, got.lo), (want.hi, want.lo), "{s}");

@@ -24,9 +24,9 @@
 
 pub mod dd;
 pub mod error;
-pub mod input;
 pub mod float;
 pub mod hamiltonian;
+pub mod input;
 pub mod integrator;
 
 pub use dd::DD;

@@ -56,7 +56,9 @@ pub fn eval_param<R: Real>(c: &Param, f1: R, f2: R, mu: R) -> Result<R, Error> {
             "f1" => Ok(f1),
             "f2" => Ok(f2),
             "mu" => Ok(mu),
-            _ => Err(Error::NormalForm(format!("unexpected parameter '{n}' in the normal form"))),
+            _ => Err(Error::NormalForm(format!(
+                "unexpected parameter '{n}' in the normal form"
+            ))),
         }
     };
     let mut v = eval_rat_poly(c.numer(), &at)?;

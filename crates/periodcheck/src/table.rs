@@ -96,9 +96,7 @@ pub fn row<R: Real>(
     let tnf = cfg
         .orders
         .iter()
-        .map(|&o| {
-            nf.period(m, o, energy, momentum).map_err(at_eps)
-        })
+        .map(|&o| nf.period(m, o, energy, momentum).map_err(at_eps))
         .collect::<Result<Vec<R>, Error>>()?;
     Ok(Row {
         eps,

@@ -2,7 +2,7 @@
 //! data-to-page mapping, every text's place. Both writers draw the same list.
 
 use crate::figure::{
-    Anchor, Axis, Color, Figure, Legend, Panel, Range, Rect, RuleAt, Scale, Curve, Stroke, Ticks,
+    Anchor, Axis, Color, Curve, Figure, Legend, Panel, Range, Rect, RuleAt, Scale, Stroke, Ticks,
 };
 
 /// Text of a primitive: baseline at `y`; `vertical`: rotated by -90 degrees about (x, y)

@@ -26,8 +26,8 @@ pub mod raster;
 pub mod svg;
 
 pub use figure::{
-    palette, Anchor, Axis, Color, Figure, Key, Legend, Panel, Range, Rect, Rule, RuleAt, Scale,
-    Curve, Stroke, Text, Theme, Ticks,
+    palette, Anchor, Axis, Color, Curve, Figure, Key, Legend, Panel, Range, Rect, Rule, RuleAt,
+    Scale, Stroke, Text, Theme, Ticks,
 };
 
 /// PNG pixels per figure unit (the PNG is twice the SVG's nominal size, for legible text).
@@ -101,8 +101,14 @@ mod tests {
 
     #[test]
     fn the_extension_chooses_the_format() {
-        assert_eq!(ImageFormat::of(Path::new("a/b.svg")).unwrap(), ImageFormat::Svg);
-        assert_eq!(ImageFormat::of(Path::new("b.PNG")).unwrap(), ImageFormat::Png);
+        assert_eq!(
+            ImageFormat::of(Path::new("a/b.svg")).unwrap(),
+            ImageFormat::Svg
+        );
+        assert_eq!(
+            ImageFormat::of(Path::new("b.PNG")).unwrap(),
+            ImageFormat::Png
+        );
         for bad in ["b.pdf", "b", "svg", "b.svg.gz"] {
             let e = ImageFormat::of(Path::new(bad)).unwrap_err();
             assert!(matches!(&e, Error::UnknownFormat(p) if p == Path::new(bad)));

@@ -3,7 +3,7 @@
 
 mod common;
 use common::decode;
-use kamnf_plot::{Axis, Color, Figure, Panel, Rect, Rule, Curve};
+use kamnf_plot::{Axis, Color, Curve, Figure, Panel, Rect, Rule};
 
 const RED: [u8; 3] = [255, 0, 0];
 const BLUE: [u8; 3] = [0, 0, 255];

@@ -1,6 +1,6 @@
 //! The SVG writer: well-formed, escaped, and the parts of the model in it.
 
-use kamnf_plot::{Axis, Figure, Legend, Panel, Rule, Curve};
+use kamnf_plot::{Axis, Curve, Figure, Legend, Panel, Rule};
 
 fn panel() -> Panel {
     Panel {

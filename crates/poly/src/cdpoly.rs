@@ -330,7 +330,10 @@ mod tests {
             let ca = CdPoly::from_rat(&a);
             assert_eq!(ca.to_rat(), a);
             assert_eq!(ca.derivative(1).to_rat(), a.derivative(1));
-            assert_eq!(ca.scale_frac(-6, 4).to_rat(), a.scale(&"-3/2".parse().unwrap()));
+            assert_eq!(
+                ca.scale_frac(-6, 4).to_rat(),
+                a.scale(&"-3/2".parse().unwrap())
+            );
             assert_eq!(
                 ca.scale_rat(&"10/7".parse().unwrap()).to_rat(),
                 a.scale(&"10/7".parse().unwrap())

@@ -566,7 +566,11 @@ mod tests {
     #[test]
     fn rational_gcd_against_the_definition() {
         let r = |t: &str| t.parse::<Rat>().unwrap();
-        for (a, b, g) in [("4/9", "-10/3", "2/9"), ("0", "-5/7", "5/7"), ("3", "5", "1")] {
+        for (a, b, g) in [
+            ("4/9", "-10/3", "2/9"),
+            ("0", "-5/7", "5/7"),
+            ("3", "5", "1"),
+        ] {
             let got = r(a).gcd(&r(b));
             assert_eq!(got, r(g), "{a} {b}");
             // the quotients are coprime integers

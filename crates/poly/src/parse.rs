@@ -141,10 +141,7 @@ struct Parser<'a, T> {
 
 impl<T: Target> Parser<'_, T> {
     /// Runs `f` one nesting level deeper, refusing to go past [`MAX_NESTING`].
-    fn nested(
-        &mut self,
-        f: impl FnOnce(&mut Self) -> Result<T, T::Error>,
-    ) -> Result<T, T::Error> {
+    fn nested(&mut self, f: impl FnOnce(&mut Self) -> Result<T, T::Error>) -> Result<T, T::Error> {
         if self.depth >= MAX_NESTING {
             return Err(self
                 .err(&format!(

@@ -2126,7 +2126,10 @@ fn substitute_refuses_a_variable_the_ring_does_not_have() {
 
 #[test]
 fn try_operators_refuse_different_variables() {
-    let (v, w) = (Vars::new(&["x", "y"]).unwrap(), Vars::new(&["y", "x"]).unwrap());
+    let (v, w) = (
+        Vars::new(&["x", "y"]).unwrap(),
+        Vars::new(&["y", "x"]).unwrap(),
+    );
     let (x, y) = (MPoly::<Rat>::var(&v, 0), MPoly::<Rat>::var(&w, 0));
     for r in [x.try_add(&y), x.try_sub(&y), x.try_mul(&y)] {
         assert_eq!(

@@ -307,17 +307,20 @@ impl<R: Ring> MPoly<R> {
     }
     /// `self + other`, or an error when the variables differ.
     pub fn try_add(&self, other: &Self) -> Result<Self, Error> {
-        self.shared_vars(other).ok_or_else(|| self.vars_differ(other))?;
+        self.shared_vars(other)
+            .ok_or_else(|| self.vars_differ(other))?;
         Ok(self.merge(other, false))
     }
     /// `self - other`, or an error when the variables differ.
     pub fn try_sub(&self, other: &Self) -> Result<Self, Error> {
-        self.shared_vars(other).ok_or_else(|| self.vars_differ(other))?;
+        self.shared_vars(other)
+            .ok_or_else(|| self.vars_differ(other))?;
         Ok(self.merge(other, true))
     }
     /// `self * other`, or an error when the variables differ.
     pub fn try_mul(&self, other: &Self) -> Result<Self, Error> {
-        self.shared_vars(other).ok_or_else(|| self.vars_differ(other))?;
+        self.shared_vars(other)
+            .ok_or_else(|| self.vars_differ(other))?;
         Ok(self.mul(other))
     }
 
