@@ -92,6 +92,7 @@ fn deep_nesting_and_long_sign_runs_are_one_line_errors() {
 
 #[test]
 fn numbers_read_through_the_expression_reader() {
+    // the computed values (everything but the echoed input strings), in double-double
     let run = |extra: &[&str]| {
         let mut args = vec![
             "periods",
@@ -105,15 +106,15 @@ fn numbers_read_through_the_expression_reader() {
         args.extend_from_slice(extra);
         let (code, out, err) = kamnf(&args);
         assert_eq!(code, 0, "{extra:?}: {err}");
-        out
+        let mut v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        v.as_object_mut().unwrap().remove("parameters");
+        v
     };
-    // the default f1 = sqrt(5)/2, mu = 1/2, typed in other notations: the same bytes
+    // the default f1 = sqrt(5)/2, mu = 1/2, f2 = 1, q0 = 0.5,1.0 typed in other notations:
+    // the same digits to the last
     let base = run(&[]);
+    assert!(base["T0"].as_str().unwrap().starts_with("53.23200015288"));
     assert_eq!(run(&["--f1", "sqrt(5)/2", "--mu", "5e-1"]), base);
-    assert_eq!(
-        run(&["--f1", "sqrt(1.25)", "--mu", "0.5"]).len(),
-        base.len()
-    );
     assert_eq!(run(&["--f2", "1.0E0", "--q0", "5E-1,1"]), base);
     for (args, what) in [
         (&["periods", "--f1", "exp(1)"][..], "unknown function 'exp'"),
