@@ -302,7 +302,11 @@ impl<R: Ring> MPoly<R> {
     fn common_vars(&self, other: &Self) -> Arc<Vars> {
         match self.shared_vars(other) {
             Some(v) => v,
-            None => panic!("{}", self.vars_differ(other)),
+            None => panic!(
+                "polynomials in different variables: [{}] and [{}]",
+                self.vars.names.join(", "),
+                other.vars.names.join(", ")
+            ),
         }
     }
     /// `self + other`, or an error when the variables differ.
