@@ -131,3 +131,32 @@ fn errata_text_is_plain_text_with_each_record_verbatim() {
         "the Kirchhoff errata are listed"
     );
 }
+
+#[test]
+fn point_values_are_exact_expressions() {
+    let run = |at: &str| {
+        let (code, out, err) = kamnf(&["normal-form", "--at", at, "--format", "json"]);
+        assert_eq!(code, 0, "{at}: {err}");
+        out
+    };
+    let base = run("f1=3,f2=1,mu=1/2");
+    // the same rationals in other notations: the same bytes
+    assert_eq!(run("mu=5e-1, f2=1.0, f1=(1+2)*1"), base);
+    assert_eq!(run("f1=30E-1,f2=2/2,mu=0.5"), base);
+    let v: serde_json::Value = serde_json::from_str(&run("f1=3,f2=1,mu=1e-3")).unwrap();
+    assert_eq!(v["parameters"]["mu"], "1/1000");
+    for (at, what) in [
+        ("f1=x,f2=1,mu=0", "f1: 'x' is not a number"),
+        ("f1=3,f2=sqrt(1),mu=0", "unknown function 'sqrt'"),
+        ("f1=3,f2=1,mu=1/0", "division by zero"),
+    ] {
+        let err = assert_one_line_error(&["normal-form", "--at", at]);
+        assert!(err.contains(what), "{at}: {err}");
+    }
+    let deep = format!("f1=3,f2=1,mu={}1{}", "(".repeat(50_000), ")".repeat(50_000));
+    let err = assert_one_line_error(&["normal-form", "--at", &deep]);
+    assert!(
+        err.contains("more than 200 levels") && err.len() < 300,
+        "{err}"
+    );
+}

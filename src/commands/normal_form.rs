@@ -41,7 +41,8 @@ impl Default for Args {
     }
 }
 
-/// Parses `f1=A,f2=B,mu=C` (any order, each exactly once).
+/// Parses `f1=A,f2=B,mu=C` (any order, each exactly once); the values are exact rational
+/// expressions (`3/2`, `0.25`, `1e-3`, `(1+2)/4`) read by kamnf_poly's reader.
 pub fn parse_point(s: &str) -> Result<[Rat; 3], String> {
     let names = ["f1", "f2", "mu"];
     let mut vals: [Option<Rat>; 3] = [None, None, None];
@@ -58,7 +59,15 @@ pub fn parse_point(s: &str) -> Result<[Rat; 3], String> {
         if vals[i].is_some() {
             return Err(format!("--at: {} given twice", names[i]));
         }
-        vals[i] = Some(v.parse::<Rat>().map_err(|e| format!("--at: {e}"))?);
+        let value = kamnf_poly::parse::parse_mpoly(&kamnf_poly::Vars::none(), v.trim()).map_err(
+            |e| match e {
+                kamnf_poly::Error::UnknownVariable(n, _) => {
+                    format!("--at: {}: '{n}' is not a number", names[i])
+                }
+                e => format!("--at: {}: {e}", names[i]),
+            },
+        )?;
+        vals[i] = Some(value.constant_term());
     }
     let [a, b, c] = vals;
     match (a, b, c) {
