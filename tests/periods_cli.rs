@@ -76,3 +76,62 @@ fn bad_input_is_one_line_and_exit_2() {
         assert_one_line_error(args);
     }
 }
+
+#[test]
+fn deep_nesting_and_long_sign_runs_are_one_line_errors() {
+    let parens = format!("{}1{}", "(".repeat(50_000), ")".repeat(50_000));
+    let signs = format!("{}1", "-".repeat(100_000));
+    for (flag, v) in [("--f1", &parens), ("--mu", &signs)] {
+        let err = assert_one_line_error(&["periods", flag, v]);
+        assert!(
+            err.contains(flag) && err.contains("more than 200 levels") && err.len() < 300,
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn numbers_read_through_the_expression_reader() {
+    // the computed values (everything but the echoed input strings), in double-double
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "periods",
+            "--precision",
+            "dd",
+            "--eps",
+            "0.0004",
+            "--format",
+            "json",
+        ];
+        args.extend_from_slice(extra);
+        let (code, out, err) = kamnf(&args);
+        assert_eq!(code, 0, "{extra:?}: {err}");
+        let mut v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        v.as_object_mut().unwrap().remove("parameters");
+        v
+    };
+    // the default f1 = sqrt(5)/2, mu = 1/2, f2 = 1, q0 = 0.5,1.0 typed in other notations:
+    // the same digits to the last
+    let base = run(&[]);
+    assert!(base["T0"].as_str().unwrap().starts_with("53.23200015288"));
+    assert_eq!(run(&["--f1", "sqrt(5)/2", "--mu", "5e-1"]), base);
+    assert_eq!(run(&["--f2", "1.0E0", "--q0", "5E-1,1"]), base);
+    for (args, what) in [
+        (&["periods", "--f1", "exp(1)"][..], "unknown function 'exp'"),
+        (
+            &["periods", "--f1", "sqrt(-5)"],
+            "sqrt of a negative number",
+        ),
+        (
+            &["periods", "--mu", "1e999"],
+            "'1e999' is not a finite number",
+        ),
+        (
+            &["periods", "--f1", "3", "--f2", "1", "--mu", "2^-1"],
+            "exponent",
+        ),
+    ] {
+        let err = assert_one_line_error(args);
+        assert!(err.contains(what), "{args:?}: {err}");
+    }
+}

@@ -1,6 +1,6 @@
 //! `kamnf normal-form`: H2, H4, ..., H_{2N} of eq. (HamToBeNormaled).
 
-use super::style::{collected, common_factor};
+use super::style::collected;
 use crate::output::{json, latex_document, Format};
 use crate::Outcome;
 use kamnf_birkhoff::consolidate::symbolic_fast;
@@ -42,7 +42,8 @@ impl Default for Args {
     }
 }
 
-/// Parses `f1=A,f2=B,mu=C` (any order, each exactly once).
+/// Parses `f1=A,f2=B,mu=C` (any order, each exactly once); the values are exact rational
+/// expressions (`3/2`, `0.25`, `1e-3`, `(1+2)/4`) read by kamnf_poly's reader.
 pub fn parse_point(s: &str) -> Result<[Rat; 3], String> {
     let names = ["f1", "f2", "mu"];
     let mut vals: [Option<Rat>; 3] = [None, None, None];
@@ -59,7 +60,15 @@ pub fn parse_point(s: &str) -> Result<[Rat; 3], String> {
         if vals[i].is_some() {
             return Err(format!("--at: {} given twice", names[i]));
         }
-        vals[i] = Some(v.parse::<Rat>().map_err(|e| format!("--at: {e}"))?);
+        let value = kamnf_poly::parse::parse_mpoly(&kamnf_poly::Vars::none(), v.trim()).map_err(
+            |e| match e {
+                kamnf_poly::Error::UnknownVariable(n, _) => {
+                    format!("--at: {}: '{n}' is not a number", names[i])
+                }
+                e => format!("--at: {}: {e}", names[i]),
+            },
+        )?;
+        vals[i] = Some(value.constant_term());
     }
     let [a, b, c] = vals;
     match (a, b, c) {
@@ -275,7 +284,7 @@ fn latex_part<S: Show + Ring>(p: &MPoly<S>) -> String {
     let Some(pp) = any.downcast_ref::<MPoly<Param>>() else {
         return format!("&{}", p.to_latex());
     };
-    let common = common_factor(pp.coeffs());
+    let common = Param::common_factor(pp.coeffs());
     let mut lines = Vec::new();
     for (i, (e, c)) in pp.terms().enumerate() {
         let inner = c.div(&common).expect("the common factor divides");

@@ -26,7 +26,6 @@ pub mod invariant_route;
 pub mod lie_certificate;
 pub mod normal_form;
 pub mod user_hamiltonian;
-pub mod zpart;
 
 // Transitional paths of the invariant route (removed once every caller uses
 // `invariant_route::...`).

@@ -52,10 +52,10 @@ fn errata_list_names_every_disagreement() {
 #[test]
 fn printed_d4_d6_d8_are_the_engines() {
     use kamnf_paper::normal_form::PRINTED_D;
-    use kamnf_poly::{parse::parse_param, ParamSpace};
+    use kamnf_poly::parse::parse_param;
     use kamnf_twist::determinants::twist_determinant;
     let nf = symbolic(4).unwrap();
-    let s = ParamSpace::standard();
+    let s = kamnf_birkhoff::scalar::paper_space();
     for (k, printed) in PRINTED_D {
         let d = twist_determinant(&nf.h[*k], &nf.omega).unwrap();
         assert_eq!(d, parse_param(&s, printed).unwrap(), "D{}", 2 * k);

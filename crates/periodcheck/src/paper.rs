@@ -12,5 +12,5 @@ pub fn recompute() -> Result<Table<DD>, String> {
     let cfg = Config::<DD>::paper();
     let nf = kamnf_birkhoff::consolidate::symbolic_fast(4).map_err(|e| e.to_string())?;
     let num = NfNumeric::from_symbolic(&nf.h, cfg.f1, cfg.f2, cfg.mu)?;
-    compute(&cfg, &num, |_, _| {})
+    Ok(compute(&cfg, &num, |_, _| {})?)
 }
