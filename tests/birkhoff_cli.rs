@@ -4,9 +4,9 @@
 
 mod common;
 use common::{assert_one_line_error, kamnf};
-use kamnf_birkhoff::linear::hamiltonian_qp;
+use kamnf_birkhoff::invariant_route::linear::hamiltonian_qp;
+use kamnf_birkhoff::invariant_route::scalar::Params;
 use kamnf_birkhoff::user_hamiltonian::qp_vars;
-use kamnf_birkhoff::Params;
 use kamnf_poly::{MPoly, Rat, Ring};
 
 const QUARTIC: &str = "(q1^2+p1^2)/2 - 3/5*(q2^2+p2^2)/2 + q1^4";

@@ -59,7 +59,8 @@ fn compile(dir: &Path, name: &str, tex: &str) {
 /// Eq. (HamToBeNormaled) at f1 = 3, f2 = 1, mu = 1/2 in (Q1, P1, Q2, P2), typed in as
 /// (q1, p1, q2, p2): a long H with large coefficients for `kamnf birkhoff`.
 fn paper_hamiltonian() -> String {
-    use kamnf_birkhoff::{linear::hamiltonian_qp, user_hamiltonian::qp_vars, Params};
+    use kamnf_birkhoff::invariant_route::{linear::hamiltonian_qp, scalar::Params};
+    use kamnf_birkhoff::user_hamiltonian::qp_vars;
     let p = Params::at(3.into(), 1.into(), "1/2".parse().unwrap()).unwrap();
     let h = hamiltonian_qp(&p, 4).unwrap();
     kamnf_poly::MPoly::from_terms(&qp_vars(), h.terms().map(|(e, c)| (e, c.clone())))

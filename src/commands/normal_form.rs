@@ -3,10 +3,10 @@
 use super::style::collected;
 use crate::output::{json, latex_document, Format};
 use crate::Outcome;
-use kamnf_birkhoff::consolidate::symbolic_fast;
+use kamnf_birkhoff::invariant_route::consolidate::symbolic_fast;
 use kamnf_birkhoff::invariant_route::route::{normal_form, paper_omegas, CONVENTION, MAX_ORDER};
+use kamnf_birkhoff::invariant_route::scalar::Params;
 use kamnf_birkhoff::NormalForm;
-use kamnf_birkhoff::Params;
 use kamnf_poly::mpoly::latex_name;
 use kamnf_poly::{MPoly, Param, Rat, Ring, Show, Style};
 use serde::ser::{SerializeMap, Serializer};
@@ -99,7 +99,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     }
     let text = match &a.at {
         None if a.generators => with_generators(
-            &kamnf_birkhoff::consolidate::symbolic_fast_with_generators(a.order)
+            &kamnf_birkhoff::invariant_route::consolidate::symbolic_fast_with_generators(a.order)
                 .map_err(|e| e.to_string())?,
             None,
             a.format,

@@ -4,7 +4,7 @@
 
 use crate::output::{json, latex_document, Format};
 use crate::Outcome;
-use kamnf_birkhoff::consolidate::symbolic_fast;
+use kamnf_birkhoff::invariant_route::consolidate::symbolic_fast;
 use kamnf_birkhoff::invariant_route::route::MAX_ORDER;
 use kamnf_periodcheck::float::{to_fixed, to_sci};
 use kamnf_periodcheck::nf_period::NfNumeric;

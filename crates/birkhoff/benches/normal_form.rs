@@ -13,9 +13,9 @@
 //! Run: `cargo bench -p kamnf-birkhoff --bench normal_form` (filter e.g. `-- symbolic/H16`).
 
 use criterion::{black_box, Criterion, SamplingMode};
-use kamnf_birkhoff::consolidate::symbolic_fast;
+use kamnf_birkhoff::invariant_route::consolidate::symbolic_fast;
 use kamnf_birkhoff::invariant_route::route::normal_form;
-use kamnf_birkhoff::Params;
+use kamnf_birkhoff::invariant_route::scalar::Params;
 use kamnf_poly::{MPoly, Rat, Ring};
 use std::time::Duration;
 

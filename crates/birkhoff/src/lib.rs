@@ -27,12 +27,4 @@ pub mod lie_certificate;
 pub mod normal_form;
 pub mod user_hamiltonian;
 
-// Transitional paths of the invariant route (removed once every caller uses
-// `invariant_route::...`).
-pub use invariant_route::route::{normal_form as paper_normal_form, symbolic};
-pub use invariant_route::scalar::{Params, Scalar};
-pub use invariant_route::{
-    checks, consolidate, hamiltonian, homological, invariants, lie_series, linear, reversible,
-    scalar,
-};
 pub use normal_form::NormalForm;

@@ -4,7 +4,7 @@
 use kamnf_birkhoff::invariant_route::route::{
     normal_form, second_route, second_route_f64, symbolic,
 };
-use kamnf_birkhoff::Params;
+use kamnf_birkhoff::invariant_route::scalar::Params;
 use kamnf_poly::Rat;
 
 fn r(s: &str) -> Rat {
@@ -66,7 +66,7 @@ fn floating_point_routes_agree_with_the_exact_one() {
 fn consolidated_route_equals_the_direct_symbolic_route() {
     for n in 2..=5 {
         let direct = symbolic(n).unwrap();
-        let fast = kamnf_birkhoff::consolidate::symbolic_fast(n).unwrap();
+        let fast = kamnf_birkhoff::invariant_route::consolidate::symbolic_fast(n).unwrap();
         assert_eq!(direct.h, fast.h, "order {n}");
     }
 }
@@ -77,7 +77,7 @@ fn consolidated_route_equals_the_direct_symbolic_route() {
 fn consolidated_route_equals_the_direct_symbolic_route_to_h16() {
     for n in 6..=8 {
         let direct = symbolic(n).unwrap();
-        let fast = kamnf_birkhoff::consolidate::symbolic_fast(n).unwrap();
+        let fast = kamnf_birkhoff::invariant_route::consolidate::symbolic_fast(n).unwrap();
         assert_eq!(direct.h, fast.h, "order {n}");
     }
 }
@@ -86,7 +86,8 @@ fn consolidated_route_equals_the_direct_symbolic_route_to_h16() {
 fn consolidated_route_returns_the_direct_routes_generating_functions() {
     for n in 2..=4 {
         let direct = symbolic(n).unwrap();
-        let fast = kamnf_birkhoff::consolidate::symbolic_fast_with_generators(n).unwrap();
+        let fast =
+            kamnf_birkhoff::invariant_route::consolidate::symbolic_fast_with_generators(n).unwrap();
         assert_eq!(
             direct.invariant_generators().len(),
             fast.invariant_generators().len()

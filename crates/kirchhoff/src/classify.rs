@@ -2,7 +2,7 @@
 //! KirSpecstab) and Theorem Th:KAMUWV (the twist condition in the gap).
 
 use crate::spectrum::{critical_pe, Cx, Equilibrium};
-use kamnf_birkhoff::consolidate::symbolic_fast;
+use kamnf_birkhoff::invariant_route::consolidate::symbolic_fast;
 use kamnf_poly::{Param, ToF64};
 use serde::Serialize;
 

@@ -8,9 +8,10 @@
 
 use crate::errata::Erratum;
 use crate::Error;
-use kamnf_birkhoff::consolidate::symbolic_fast;
+use kamnf_birkhoff::invariant_route::consolidate::symbolic_fast;
 use kamnf_birkhoff::invariant_route::route::second_route;
-use kamnf_birkhoff::{NormalForm, Params};
+use kamnf_birkhoff::invariant_route::scalar::Params;
+use kamnf_birkhoff::NormalForm;
 use kamnf_periodcheck::table::Table;
 use kamnf_periodcheck::DD;
 use kamnf_poly::{Param, Rat};
@@ -137,7 +138,7 @@ pub fn normal_form(_: &Derivation) -> Result<Outcome, Error> {
 /// The derived normal form equals the direct computation over parametric coefficients.
 pub fn direct_route(d: &Derivation) -> Result<Outcome, Error> {
     let nf = d.need_normal_form(DIRECT_ROUTE)?;
-    let direct = kamnf_birkhoff::symbolic(4)?;
+    let direct = kamnf_birkhoff::invariant_route::route::symbolic(4)?;
     Ok(Outcome {
         ok: direct.h == nf.h,
         detail: "exact equality of every coefficient".into(),
@@ -167,7 +168,7 @@ pub fn complex_route(d: &Derivation) -> Result<Outcome, Error> {
 
 /// Step 2 of the proof: the linear normal form's multiplier and quadratic part.
 pub fn step_2(_: &Derivation) -> Result<Outcome, Error> {
-    use kamnf_birkhoff::checks;
+    use kamnf_birkhoff::invariant_route::checks;
     Ok(Outcome {
         ok: checks::symplectic_multiplier() && checks::quadratic_part(),
         detail: "exact identities".into(),
@@ -177,7 +178,7 @@ pub fn step_2(_: &Derivation) -> Result<Outcome, Error> {
 
 /// Step 3 of the proof: relation (35) and bracket matrix (33).
 pub fn step_3(_: &Derivation) -> Result<Outcome, Error> {
-    use kamnf_birkhoff::checks;
+    use kamnf_birkhoff::invariant_route::checks;
     Ok(Outcome {
         ok: checks::relation_is_casimir() && checks::bracket_matrix_from_definitions(),
         detail: "exact identities".into(),

@@ -21,7 +21,7 @@ pub struct Erratum {
 /// All errata, in the paper's order: the normal form (steps 2-3; step 4 has none), then
 /// eq. (nfpers) and Table nf-ok-table, then the Kirchhoff model.
 pub fn collect() -> Result<Vec<Erratum>, Error> {
-    let nf = kamnf_birkhoff::consolidate::symbolic_fast(4)?;
+    let nf = kamnf_birkhoff::invariant_route::consolidate::symbolic_fast(4)?;
     let mut list = crate::normal_form::normal_form_errata(&nf)?;
     list.extend(crate::period_table::errata()?);
     list.extend(crate::kirchhoff::errata());

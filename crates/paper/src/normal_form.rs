@@ -11,10 +11,10 @@
 
 use crate::errata::Erratum;
 use crate::Error;
+use kamnf_birkhoff::invariant_route::linear::linearisation;
 use kamnf_birkhoff::invariant_route::route::{second_route, w_vars};
-use kamnf_birkhoff::linear::linearisation;
+use kamnf_birkhoff::invariant_route::scalar::Params;
 use kamnf_birkhoff::NormalForm;
-use kamnf_birkhoff::Params;
 use kamnf_poly::parse::parse_param;
 use kamnf_poly::{MPoly, Param, ParamSpace, Rat, Ring, Show, Style};
 use kamnf_twist::determinants::twist_determinant;

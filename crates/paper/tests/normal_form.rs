@@ -1,6 +1,6 @@
 //! The printed normal form (proof of Th:KAMUWV, step 3) against the engine.
 
-use kamnf_birkhoff::symbolic;
+use kamnf_birkhoff::invariant_route::route::symbolic;
 use kamnf_paper::normal_form::{normal_form_errata, read_printed, swap_w, PRINTED_H};
 
 #[test]
@@ -55,7 +55,7 @@ fn printed_d4_d6_d8_are_the_engines() {
     use kamnf_poly::parse::parse_param;
     use kamnf_twist::determinants::twist_determinant;
     let nf = symbolic(4).unwrap();
-    let s = kamnf_birkhoff::scalar::paper_space();
+    let s = kamnf_birkhoff::invariant_route::scalar::paper_space();
     for (k, printed) in PRINTED_D {
         let d = twist_determinant(&nf.h[*k], &nf.omega).unwrap();
         assert_eq!(d, parse_param(&s, printed).unwrap(), "D{}", 2 * k);

@@ -19,7 +19,7 @@ fn printed_d(k: usize) -> MPoly<Rat> {
 }
 
 fn engine(n: u32) -> Vec<MPoly<Rat>> {
-    let nf = kamnf_birkhoff::symbolic(n).unwrap();
+    let nf = kamnf_birkhoff::invariant_route::route::symbolic(n).unwrap();
     determinants(&nf)
         .unwrap()
         .into_iter()

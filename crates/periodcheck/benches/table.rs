@@ -16,7 +16,7 @@ fn table<R: Real>(h: &[MPoly<Param>]) -> R {
 }
 
 fn bench(c: &mut Criterion) {
-    let nf = kamnf_birkhoff::symbolic(4).unwrap();
+    let nf = kamnf_birkhoff::invariant_route::route::symbolic(4).unwrap();
     let mut g = c.benchmark_group("table");
     g.sample_size(20);
     g.bench_function("f64", |b| b.iter(|| table::<f64>(&nf.h)));

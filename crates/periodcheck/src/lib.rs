@@ -9,7 +9,7 @@
 //! use kamnf_periodcheck::table::{compute, Config};
 //! // the paper's data in f64: f1 = sqrt(5)/2, f2 = 1, mu = 1/2, q0 = (0.5, 1), p0 = (-0.75, 0)
 //! let cfg = Config::<f64>::paper();
-//! let nf = kamnf_birkhoff::consolidate::symbolic_fast(4).unwrap();
+//! let nf = kamnf_birkhoff::invariant_route::consolidate::symbolic_fast(4).unwrap();
 //! let num = NfNumeric::from_symbolic(&nf.h, cfg.f1, cfg.f2, cfg.mu).unwrap();
 //! let t = compute(&cfg, &num, |_, _| {}).unwrap();
 //! // the normal form H^nf_8 predicts the period with an error falling as eps^8

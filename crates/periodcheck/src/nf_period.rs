@@ -80,7 +80,7 @@ pub fn eval_param<R: Real>(c: &Param, f1: R, f2: R, mu: R) -> Result<R, Error> {
 }
 
 impl<R: Real> NfNumeric<R> {
-    /// From the symbolic `h[k] = H_{2k}` in (w1, w2) (as `kamnf_birkhoff::symbolic` returns).
+    /// From the symbolic `h[k] = H_{2k}` in (w1, w2) (as `kamnf_birkhoff::invariant_route::route::symbolic` returns).
     pub fn from_symbolic(h: &[MPoly<Param>], f1: R, f2: R, mu: R) -> Result<NfNumeric<R>, Error> {
         let parts = h
             .iter()

@@ -7,10 +7,11 @@ use crate::nf_period::NfNumeric;
 use crate::table::{compute, Config, Table};
 
 /// The paper's table recomputed in double-double (normal form through H8 from
-/// `kamnf_birkhoff::symbolic`).
+/// `kamnf_birkhoff::invariant_route::route::symbolic`).
 pub fn recompute() -> Result<Table<DD>, String> {
     let cfg = Config::<DD>::paper();
-    let nf = kamnf_birkhoff::consolidate::symbolic_fast(4).map_err(|e| e.to_string())?;
+    let nf = kamnf_birkhoff::invariant_route::consolidate::symbolic_fast(4)
+        .map_err(|e| e.to_string())?;
     let num = NfNumeric::from_symbolic(&nf.h, cfg.f1, cfg.f2, cfg.mu)?;
     Ok(compute(&cfg, &num, |_, _| {})?)
 }

@@ -9,7 +9,7 @@ use kamnf_periodcheck::{Real, DD};
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
 fn f64_agrees_with_double_double() {
-    let nf = kamnf_birkhoff::symbolic(4).unwrap();
+    let nf = kamnf_birkhoff::invariant_route::route::symbolic(4).unwrap();
     let dd = {
         let c = Config::<DD>::paper();
         compute(
@@ -39,7 +39,7 @@ fn f64_agrees_with_double_double() {
 /// eps^4 only with the factor m in T^nf = 2 pi m / |nu|.
 #[test]
 fn multiplier_is_accounted_for_away_from_the_paper_point() {
-    let nf = kamnf_birkhoff::symbolic(2).unwrap();
+    let nf = kamnf_birkhoff::invariant_route::route::symbolic(2).unwrap();
     let mut c = Config::<f64>::paper();
     c.f1 = 3.0;
     c.eps = vec![2e-4, 4e-4];

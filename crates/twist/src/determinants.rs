@@ -6,7 +6,7 @@ use kamnf_birkhoff::NormalForm;
 use kamnf_poly::{Error, MPoly, Param, Rat, Ring, UPoly, Vars};
 use std::sync::Arc;
 
-/// Index of f1, f2, mu in the parameter space (`kamnf_birkhoff::scalar::paper_space`).
+/// Index of f1, f2, mu in the parameter space (`kamnf_birkhoff::invariant_route::scalar::paper_space`).
 pub const F1: usize = 0;
 pub const F2: usize = 1;
 pub const MU: usize = 2;
@@ -142,7 +142,7 @@ mod tests {
 
     #[test]
     fn d4_has_the_printed_factored_shape() {
-        let nf = kamnf_birkhoff::symbolic(2).unwrap();
+        let nf = kamnf_birkhoff::invariant_route::route::symbolic(2).unwrap();
         let d = determinants(&nf).unwrap();
         assert_eq!(d.len(), 1);
         assert_eq!(d[0].index, 4);
@@ -153,7 +153,7 @@ mod tests {
 
     #[test]
     fn common_denominator_recombines() {
-        let s = kamnf_birkhoff::scalar::paper_space();
+        let s = kamnf_birkhoff::invariant_route::scalar::paper_space();
         let f1 = s.param("f1").unwrap();
         let w = kamnf_birkhoff::invariant_route::route::w_vars();
         let part = MPoly::var(&w, 0).scale(&f1.div_factor(1, 2));

@@ -49,7 +49,7 @@ pub fn check_order(order: u32) -> Result<()> {
 /// birkhoff tests compare with the direct one) and proves.
 pub fn prove(order: u32) -> Result<Twist> {
     check_order(order)?;
-    let nf = kamnf_birkhoff::consolidate::symbolic_fast(order)?;
+    let nf = kamnf_birkhoff::invariant_route::consolidate::symbolic_fast(order)?;
     prove_from(&nf)
 }
 
