@@ -8,7 +8,7 @@ use kamnf_birkhoff::invariant_route::consolidate::symbolic_fast;
 use kamnf_birkhoff::invariant_route::route::MAX_ORDER;
 use kamnf_periodcheck::float::{to_fixed, to_sci};
 use kamnf_periodcheck::nf_period::NfNumeric;
-use kamnf_periodcheck::plot::{figure, Series};
+use kamnf_periodcheck::plot::{figure, Measured};
 use kamnf_periodcheck::reduced::Coords;
 use kamnf_periodcheck::table::{compute, Config, Table};
 use kamnf_periodcheck::{input, Real, DD};
@@ -304,11 +304,11 @@ pub fn latex_body<R: Real>(t: &Table<R>) -> String {
 
 /// The log-log plot of |T^nf_2i - T|/T0 against eps.
 pub fn plot<R: Real>(t: &Table<R>) -> kamnf_plot::Figure {
-    let series: Vec<Series> = t
+    let series: Vec<Measured> = t
         .orders
         .iter()
         .enumerate()
-        .map(|(k, &o)| Series {
+        .map(|(k, &o)| Measured {
             order: o,
             points: t
                 .rows

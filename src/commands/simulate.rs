@@ -7,12 +7,14 @@ use crate::output::{json, Format};
 use crate::Outcome;
 use kamnf_kirchhoff::dissipation::Dissipation;
 use kamnf_kirchhoff::experiments::{
-    self as ex, grid, period, run_all, spectrum_statements, spectrum_sweep_with, stabustab_specs,
-    stabustab_statements, transition_specs, transition_statements, Labelled, RunResult, RunSpec,
-    SpectrumPoint, Statement, Verdict,
+    self as ex, grid, period, run_all, spectrum_sweep_with, stabustab_specs, transition_specs,
+    Labelled, RunResult, RunSpec, SpectrumPoint,
 };
 use kamnf_kirchhoff::spectrum::critical;
 use kamnf_kirchhoff::Vehicle;
+use kamnf_paper::numerics::{
+    spectrum_statements, stabustab_statements, transition_statements, Statement, Verdict,
+};
 use kamnf_plot::{save_both, Axis, Curve, Panel, Rule};
 use serde::Serialize;
 use std::io::{IsTerminal, Write};

@@ -1,6 +1,7 @@
 //! Classification of the relative equilibrium x_e by Theorem th:KirStabCond (eqs. KirEMstab,
 //! KirSpecstab) and Theorem Th:KAMUWV (the twist condition in the gap).
 
+use crate::error::Error;
 use crate::spectrum::{critical_pe, Cx, Equilibrium};
 use kamnf_birkhoff::invariant_route::consolidate::symbolic_fast;
 use kamnf_poly::{Param, ToF64};
@@ -132,10 +133,10 @@ pub struct TwistDeterminants {
 
 impl TwistDeterminants {
     /// The normal form through H8 and its determinants D4, D6, D8.
-    pub fn new() -> Result<Self, String> {
-        let nf = symbolic_fast(4).map_err(|e| e.to_string())?;
+    pub fn new() -> Result<Self, Error> {
+        let nf = symbolic_fast(4).map_err(|e| Error::Twist(e.to_string()))?;
         let d = kamnf_twist::determinants::determinants(&nf)
-            .map_err(|e| e.to_string())?
+            .map_err(|e| Error::Twist(e.to_string()))?
             .into_iter()
             .map(|dk| (format!("D{}", dk.index), dk.d))
             .collect();

@@ -13,6 +13,9 @@ pub enum Error {
     /// A simulation failed.
     #[error("{0}")]
     Simulation(String),
+    /// The symbolic normal form or its twist determinants could not be built.
+    #[error("the twist determinants: {0}")]
+    Twist(String),
 }
 
 /// For callers that carry messages (the command line): the message.

@@ -19,6 +19,7 @@ pub mod errata;
 pub mod error;
 pub mod kirchhoff;
 pub mod normal_form;
+pub mod numerics;
 pub mod period_table;
 
 pub use errata::Erratum;

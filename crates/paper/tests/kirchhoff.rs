@@ -3,11 +3,12 @@
 use kamnf_kirchhoff::classify::{classify, region, Region, TwistDeterminants};
 use kamnf_kirchhoff::dissipation::Dissipation;
 use kamnf_kirchhoff::experiments::{
-    grid, period, run, spectrum_statements, spectrum_sweep, spectrum_sweep_with, stabustab_specs,
-    stabustab_statements, RunSpec, Verdict, PERIODS_GAP, SE, SPECTRUM_NU1, STABUSTAB_DT,
+    grid, period, run, spectrum_sweep, spectrum_sweep_with, stabustab_specs, RunSpec, PERIODS_GAP,
+    SE, SPECTRUM_NU1, STABUSTAB_DT,
 };
 use kamnf_kirchhoff::spectrum::Equilibrium;
 use kamnf_kirchhoff::Vehicle;
+use kamnf_paper::numerics::{spectrum_statements, stabustab_statements, Verdict};
 use std::sync::atomic::AtomicU64;
 
 fn at(pe: f64) -> Equilibrium {

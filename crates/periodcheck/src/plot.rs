@@ -4,9 +4,9 @@
 
 use kamnf_plot::{palette, Axis, Color, Figure, Key, Legend, Panel, Rect, Rule, Stroke, Theme};
 
-/// One series: the order 2i and the points (eps, |T^nf_{2i} - T| / T0) (non-positive values
+/// The measured errors of one truncated normal form: the order 2i and the points (eps, |T^nf_{2i} - T| / T0) (non-positive values
 /// are skipped).
-pub struct Series {
+pub struct Measured {
     pub order: u32,
     pub points: Vec<(f64, f64)>,
 }
@@ -39,7 +39,7 @@ fn positive(p: &(f64, f64)) -> bool {
 }
 
 /// The figure.
-pub fn figure(series: &[Series], title: &str) -> Figure {
+pub fn figure(series: &[Measured], title: &str) -> Figure {
     let mut f = Figure::new(WIDTH, HEIGHT);
     f.theme = THEME;
     let mut xs: Vec<f64> = series
@@ -109,20 +109,20 @@ pub fn figure(series: &[Series], title: &str) -> Figure {
 mod tests {
     use super::*;
 
-    fn two() -> Vec<Series> {
+    fn two() -> Vec<Measured> {
         vec![
-            Series {
+            Measured {
                 order: 4,
                 points: vec![(1e-4, 3e-7), (2e-4, 4.8e-6)],
             },
-            Series {
+            Measured {
                 order: 6,
                 points: vec![(1e-4, 3e-10), (2e-4, 2e-8), (4e-4, 0.0)],
             },
         ]
     }
 
-    fn svg(s: &[Series], title: &str) -> String {
+    fn svg(s: &[Measured], title: &str) -> String {
         figure(s, title).svg()
     }
 
