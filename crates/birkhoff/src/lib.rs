@@ -25,6 +25,7 @@ pub mod complex_birkhoff;
 pub mod invariant_route;
 pub mod lie_certificate;
 pub mod normal_form;
+pub mod problem;
 pub mod user_hamiltonian;
 
 pub use normal_form::NormalForm;
