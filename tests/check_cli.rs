@@ -62,9 +62,7 @@ fn a_stored_proof_holds() {
     assert!(out.contains(&format!(
         ": the proof holds (order 4): {n} of {n} claims verified by the independent checker"
     )));
-    assert!(out.contains(
-        "Conclusion: Verdict: for f1 > f2 > 0 and every mu, D4 and D6 never vanish together"
-    ));
+    assert!(out.contains("Verdict: for f1 > f2 > 0 and every mu, D4 and D6 never vanish together"));
     assert_eq!(out.lines().count(), 2);
     let (code, out, _) = kamnf(&["check", path.to_str().unwrap(), "--format", "json"]);
     assert_eq!(code, 0);

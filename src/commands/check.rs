@@ -100,7 +100,7 @@ fn text_summary(s: &Summary) -> String {
             "{}: the proof holds (order {}): {} of {} claims verified by the independent checker, and the conclusion follows from the claims it cites.\n",
             s.file, s.order, s.verified, s.claims
         ));
-        out.push_str(&format!("Conclusion: {}\n", s.conclusion));
+        out.push_str(&format!("{}\n", s.conclusion));
     } else {
         out.push_str(&format!(
             "{}: the proof does NOT hold (order {}): {} of {} claims verified.\n",

@@ -324,8 +324,9 @@ impl Conclusion {
             .filter_map(|a| a.determinants.last().copied())
             .collect();
         if !pairs.is_empty() {
+            let which = if pairs.len() == 1 { "" } else { "any one of " };
             s.push_str(&format!(
-                " D4 paired with each of [{}] alone suffices.",
+                " D4 with {which}{} suffices.",
                 d_list(&pairs, ", ")
             ));
         }

@@ -171,7 +171,7 @@ fn order_5_d10_adds_no_new_information_on_the_region() {
     assert_eq!(c.determinants, [4, 6]);
     assert_eq!(c.insufficient.len(), 1);
     assert!(c.statement.ends_with(
-        " D4 paired with each of [D6, D8] alone suffices. D4 = D10 = 0 has 1 solution curve(s) over f1 > 1, so D10 alone would not do."
+        " D4 with any one of D6, D8 suffices. D4 = D10 = 0 has 1 solution curve(s) over f1 > 1, so D10 alone would not do."
     ));
     let mut q = p.clone();
     let mut a = q.conclusion.insufficient.remove(0);
@@ -185,7 +185,7 @@ fn order_5_d10_adds_no_new_information_on_the_region() {
     assert!(q
         .conclusion
         .statement
-        .contains("[D6, D8, D10] alone suffices"));
+        .contains("D4 with any one of D6, D8, D10 suffices"));
     assert_eq!(
         conclusion_error(&q),
         "claim 'R10.roots' counts 1 root(s) on (1, +inf), not the 0 on (1, +inf) cited"
@@ -202,7 +202,7 @@ fn order_5_d10_adds_no_new_information_on_the_region() {
 }
 
 /// The order-4 statement, word for word as `kamnf twist` and the report print it.
-const STATEMENT_4: &str = "Verdict: for f1 > f2 > 0 and every mu, D4 and D6 never vanish together (claims D4.mu_coefficient.roots, R6.elimination, R6.roots), so the twist condition D_2k != 0 holds for k = 2 or 3 and the Arnold stability theorem gives Theorem Th:KAMUWV; D8 is not needed. The paper's route (D4, D6, D8; gcd of the two printed numerators, claims printed.gcd*, R6R8.gcd*) is verified too, and its printed numerators agree exactly with the engine (R6.paper, R8.paper). D4 paired with each of [D6, D8] alone suffices.";
+const STATEMENT_4: &str = "Verdict: for f1 > f2 > 0 and every mu, D4 and D6 never vanish together (claims D4.mu_coefficient.roots, R6.elimination, R6.roots), so the twist condition D_2k != 0 holds for k = 2 or 3 and the Arnold stability theorem gives Theorem Th:KAMUWV; D8 is not needed. The paper's route (D4, D6, D8; gcd of the two printed numerators, claims printed.gcd*, R6R8.gcd*) is verified too, and its printed numerators agree exactly with the engine (R6.paper, R8.paper). D4 with any one of D6, D8 suffices.";
 
 #[test]
 fn the_conclusion_is_data_and_its_statement_is_derived() {
@@ -397,7 +397,7 @@ fn the_conclusion_follows_what_the_root_counts_found() {
     ));
     assert!(c.statement.contains("; D6 is not needed."));
     assert!(c.statement.ends_with(
-        " D4 paired with each of [D8] alone suffices. D4 = D6 = 0 has 2 solution curve(s) over f1 > 1, so D6 alone would not do."
+        " D4 with D8 suffices. D4 = D6 = 0 has 2 solution curve(s) over f1 > 1, so D6 alone would not do."
     ));
     assert!(!c.statement.contains("D4 and D6 never vanish together"));
     // both pairs fail but the gcds have no root: all three, nothing "not needed"
