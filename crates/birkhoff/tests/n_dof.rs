@@ -240,3 +240,91 @@ fn malformed_input_is_an_error_not_a_panic() {
     let five = vec![Rat::one(); 5];
     assert!(normalize_real::<Gauss>(&MPoly::zero(&v), &five, &[], 4).is_err());
 }
+
+mod certificate {
+    use super::*;
+    use kamnf_birkhoff::lie_certificate::{certify_n, residual, Rejection};
+
+    fn xy_term(g: &MPoly<Gauss>, s: &str, c: Gauss) -> MPoly<Gauss> {
+        let v = g.vars().clone();
+        let p = parse_mpoly(&v, s).unwrap().map_coeffs(|x| Gauss::from_rat(x.clone()));
+        g + &p.scale(&c)
+    }
+
+    #[test]
+    fn accepts_the_engine_and_rejects_a_corrupted_generator_for_three_dof() {
+        let omega: Vec<Rat> = OMEGA.iter().map(|s| r(s)).collect();
+        let h = coupled("3/2", "-2", "5/3");
+        let cnf = exact(&h, &omega, &[], 6);
+        let nf = cnf.to_normal_form().unwrap();
+        let cert = certify_n(&h, &[], &cnf.generators, &nf.h, 6).expect("certified");
+        assert_eq!(cert.max_degree, 6);
+        assert!(cert.compared_terms > 0 && cert.generators.len() == 7);
+        // x1^2 y1 + x1 y1^2 = 2 q1 (q1^2 + p1^2) is real: the corruption is a mismatch at degree 3
+        let mut bad = cnf.generators.clone();
+        bad[3] = xy_term(&bad[3], "x1^2*y1 + x1*y1^2", Gauss::from_rat(r("1/7")));
+        assert!(matches!(
+            certify_n(&h, &[], &bad, &nf.h, 6),
+            Err(Rejection::Mismatch { degree: 3, .. })
+        ));
+        // a degree-5 corruption shows at degree 5
+        let mut bad = cnf.generators.clone();
+        bad[5] = xy_term(&bad[5], "x2^3*y2^2 + x2^2*y2^3", Gauss::from_rat(r("-2")));
+        assert!(matches!(
+            certify_n(&h, &[], &bad, &nf.h, 6),
+            Err(Rejection::Mismatch { degree: 5, .. })
+        ));
+        // i (x3^3 + y3^3) is imaginary in (q, p)
+        let mut bad = cnf.generators.clone();
+        bad[3] = xy_term(&bad[3], "x3^3 + y3^3", Gauss::i());
+        assert!(matches!(
+            certify_n(&h, &[], &bad, &nf.h, 6),
+            Err(Rejection::NotReal { degree: 3, .. })
+        ));
+        // a wrong normal form
+        let mut wrong = nf.h.clone();
+        wrong[2] = &wrong[2] + &parse_mpoly(&i3(), "I1*I3/1000").unwrap();
+        assert!(matches!(
+            certify_n(&h, &[], &cnf.generators, &wrong, 6),
+            Err(Rejection::Mismatch { degree: 4, .. })
+        ));
+    }
+
+    #[test]
+    fn with_multipliers_the_actions_are_the_true_ones() {
+        let h = parse_mpoly(
+            &qp3(),
+            "(q1^2 + p1^2)/4 - 3*(q2^2 + p2^2)/2 + 2/3*(q3^2+p3^2)/2 + q1^4 + q1^2*q2^2 + q1*q2*q3",
+        )
+        .unwrap();
+        let c = [r("2"), r("1"), r("1")];
+        let cnf = exact(&h, &[r("1"), r("-3"), r("2/3")], &c, 4);
+        let nf = cnf.to_normal_form().unwrap();
+        certify_n(&h, &c, &cnf.generators, &nf.h, 4).expect("certified");
+        // the same data read as canonical (c = 1) do not certify
+        assert!(certify_n(&h, &[], &cnf.generators, &nf.h, 4).is_err());
+    }
+
+    #[test]
+    fn the_floating_residual_measures_the_digits() {
+        let omega: Vec<Rat> = OMEGA.iter().map(|s| r(s)).collect();
+        let h = coupled("3/2", "-2", "5/3");
+        let hf = h.map_coeffs(|c| c.to_f64());
+        let of: Vec<f64> = omega.iter().map(|o| o.to_f64()).collect();
+        let fl = normalize_real::<C64>(&hf, &of, &[], 6).unwrap();
+        let nf = fl.to_real().unwrap();
+        let res = residual::<C64>(&hf, &[], &fl.generators, &nf.h, 6).unwrap();
+        assert!(res.scale > 0.0 && res.compared_terms > 0, "{res:?}");
+        assert!(res.relative() < 1e-13, "{res:?}");
+        assert!(res.digits() > 13.0, "{res:?}");
+        // a corrupted generator is seen as a residual of its size
+        let mut bad = fl.generators.clone();
+        let t = parse_mpoly(bad[4].vars(), "x1^3*y2 + y1^3*x2")
+            .unwrap()
+            .map_coeffs(|c| C64::new(c.to_f64() * 1e-6, 0.0));
+        bad[4] = &bad[4] + &t;
+        let res = residual::<C64>(&hf, &[], &bad, &nf.h, 6).unwrap();
+        assert!(res.relative() > 1e-7 && res.degree == 4, "{res:?}");
+        assert!(res.digits() < 7.0);
+    }
+}
