@@ -33,6 +33,10 @@
 //!
 //! If every computed `D_2k` vanishes the verdict is "undecided to order 2N": a higher order
 //! may decide, or the equilibrium may be unstable.
+//!
+//! For n >= 3 degrees of freedom, [`verdict_n`] (exact) and [`verdict_n_float`]: Dirichlet as
+//! above, else invariant tori of large measure by the KAM theorem when Kolmogorov's or Arnold's
+//! isoenergetic determinant of H4 is non-zero, which is *not* Lyapunov stability there.
 
 use crate::determinants::Determinant;
 use kamnf_birkhoff::user_hamiltonian::Resonance;
@@ -185,6 +189,221 @@ pub fn resonance_clause(r: &Resonance, degree: u32, computed: u32) -> String {
             r.order()
         )
     }
+}
+
+/// Which determinant of H4 a KAM verdict for n >= 3 degrees of freedom rests on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Nondegeneracy {
+    /// Arnold's `det [[H4'', omega], [omega^T, 0]] != 0` (tori on each energy level).
+    Isoenergetic,
+    /// Kolmogorov's `det H4'' != 0`.
+    Kolmogorov,
+}
+
+impl Nondegeneracy {
+    pub fn name(self) -> &'static str {
+        match self {
+            Nondegeneracy::Isoenergetic => {
+                "Arnold's isoenergetic determinant det[[d2H4/dI2, omega], [omega^T, 0]]"
+            }
+            Nondegeneracy::Kolmogorov => "Kolmogorov's determinant det(d2H4/dI2)",
+        }
+    }
+    pub fn id(self) -> &'static str {
+        match self {
+            Nondegeneracy::Isoenergetic => "isoenergetic",
+            Nondegeneracy::Kolmogorov => "kolmogorov",
+        }
+    }
+}
+
+/// What a verdict for n degrees of freedom concludes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Conclusion {
+    /// Lyapunov stable (Dirichlet: definite H2).
+    Stable,
+    /// Invariant tori of large measure near the equilibrium (KAM); NOT Lyapunov stability for
+    /// n >= 3.
+    InvariantTori,
+    /// Neither theorem applies at this order.
+    Undecided,
+}
+
+/// The verdict on the equilibrium 0 of an n-degree-of-freedom system, n >= 3.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VerdictN {
+    pub conclusion: Conclusion,
+    /// `Some(Theorem::Dirichlet)` for the definite case; `None` otherwise (see `nondegeneracy`).
+    pub theorem: Option<Theorem>,
+    /// The determinant a KAM verdict rests on.
+    pub nondegeneracy: Option<Nondegeneracy>,
+    /// The two determinants as printed (`None` when not computed: Dirichlet, or order 1).
+    pub isoenergetic: Option<String>,
+    pub kolmogorov: Option<String>,
+    /// Whether the verdict rests on the normal form (hence on its certificate).
+    pub uses_normal_form: bool,
+    pub statement: String,
+}
+
+/// The clause every KAM verdict for n >= 3 carries.
+pub const NOT_LYAPUNOV: &str =
+    "this is NOT Lyapunov stability for n >= 3 (Arnold diffusion is not excluded)";
+
+/// The verdict for a normal form of n >= 3 degrees of freedom (exact).
+///
+/// **The theorems.** *Dirichlet* as in the module documentation: all `omega_j` of one sign
+/// make H2 definite and 0 Lyapunov stable, for any n. *KAM near an elliptic equilibrium*
+/// (V. I. Arnold 1963; Arnold, Kozlov & Neishtadt, *Mathematical Aspects of Classical and
+/// Celestial Mechanics*, sec. 6.3; Meyer, Hall & Offin): if H is real-analytic, in Birkhoff
+/// normal form `omega . I + H4(I) + O(|z|^5)` (no resonant term through degree 4, which the
+/// computation and its certificate establish), and Kolmogorov's `det(d^2 H4/dI^2)` or Arnold's
+/// isoenergetic determinant is non-zero, then every neighbourhood of 0 contains invariant
+/// n-tori filling a set whose relative measure tends to 1. For n >= 3 the tori (of dimension
+/// n in a (2n-1)-dimensional energy level) do not separate it, so this is not Lyapunov
+/// stability.
+pub fn verdict_n(nf: &NormalForm<Rat>) -> crate::error::Result<VerdictN> {
+    let (iso, kol) = if nf.order >= 2 {
+        (
+            Some(crate::determinants::isoenergetic(&nf.h[2], &nf.omega)?),
+            Some(crate::determinants::kolmogorov(&nf.h[2])?),
+        )
+    } else {
+        (None, None)
+    };
+    let signs: Vec<i32> = nf.omega.iter().map(|o| o.signum()).collect();
+    decide(
+        nf,
+        &signs,
+        iso.as_ref().map(|d| (!d.is_zero(), d.to_string())),
+        kol.as_ref().map(|d| (!d.is_zero(), d.to_string())),
+        "",
+    )
+}
+
+/// [`verdict_n`] in floating point: a determinant counts as non-zero only when it exceeds its
+/// rounding bound ([`crate::determinants::FloatDeterminant::rounding_bound`]) for entries of
+/// relative error `entry_rel_error` (the caller's, from the certified digits of the normal
+/// form) and arithmetic of unit roundoff `unit_roundoff`.
+pub fn verdict_n_float<R: Ring + kamnf_poly::ToF64>(
+    nf: &NormalForm<R>,
+    entry_rel_error: f64,
+    unit_roundoff: f64,
+) -> crate::error::Result<VerdictN> {
+    let show = |d: &crate::determinants::FloatDeterminant<R>| {
+        (
+            d.is_nonzero(entry_rel_error, unit_roundoff),
+            format!(
+                "{:e} (+- {:.1e})",
+                d.value.to_f64(),
+                d.rounding_bound(entry_rel_error, unit_roundoff)
+            ),
+        )
+    };
+    let (iso, kol) = if nf.order >= 2 {
+        (
+            Some(show(&crate::determinants::isoenergetic_float(
+                &nf.h[2], &nf.omega,
+            )?)),
+            Some(show(&crate::determinants::kolmogorov_float(&nf.h[2])?)),
+        )
+    } else {
+        (None, None)
+    };
+    let signs: Vec<i32> = nf
+        .omega
+        .iter()
+        .map(|o| {
+            let x = o.to_f64();
+            if x > 0.0 {
+                1
+            } else if x < 0.0 {
+                -1
+            } else {
+                0
+            }
+        })
+        .collect();
+    decide(
+        nf,
+        &signs,
+        iso,
+        kol,
+        &format!(" (entries to relative error {entry_rel_error:.1e})"),
+    )
+}
+
+/// The common decision: `iso`, `kol` are (non-zero?, printed value).
+fn decide<R: Ring>(
+    nf: &NormalForm<R>,
+    signs: &[i32],
+    iso: Option<(bool, String)>,
+    kol: Option<(bool, String)>,
+    precision: &str,
+) -> crate::error::Result<VerdictN> {
+    let n = nf.omega.len();
+    if n < 3 {
+        return Err(crate::Error::Unexpected(format!(
+            "the n-degree-of-freedom verdict is for n >= 3, not {n} (use verdict for 2)"
+        )));
+    }
+    if let Some(j) = signs.iter().position(|&s| s == 0) {
+        return Err(crate::Error::Unexpected(format!(
+            "omega{} = 0: not an elliptic equilibrium with non-zero frequencies",
+            j + 1
+        )));
+    }
+    if signs.iter().all(|&s| s == signs[0]) {
+        let kind = if signs[0] > 0 { "minimum" } else { "maximum" };
+        return Ok(VerdictN {
+            conclusion: Conclusion::Stable,
+            theorem: Some(Theorem::Dirichlet),
+            nondegeneracy: None,
+            isoenergetic: None,
+            kolmogorov: None,
+            uses_normal_form: false,
+            statement: format!(
+                "Lyapunov stable by {}: the {n} frequencies omega_j have one sign, so the quadratic part is definite, 0 is a strict local {kind} of H and the energy is a Lyapunov function; no KAM argument is needed",
+                Theorem::Dirichlet.name()
+            ),
+        });
+    }
+    let (iso_s, kol_s) = (iso.as_ref().map(|x| x.1.clone()), kol.as_ref().map(|x| x.1.clone()));
+    let which = match (&iso, &kol) {
+        (Some((true, _)), _) => Some(Nondegeneracy::Isoenergetic),
+        (_, Some((true, _))) => Some(Nondegeneracy::Kolmogorov),
+        _ => None,
+    };
+    let values = match (&iso_s, &kol_s) {
+        (Some(i), Some(k)) => format!("isoenergetic determinant = {i}, Kolmogorov determinant = {k}{precision}"),
+        _ => String::new(),
+    };
+    let statement = match which {
+        Some(d) => format!(
+            "invariant tori of large measure near the equilibrium (KAM: Arnold 1963; Arnold, Kozlov & Neishtadt sec. 6.3): the frequencies have mixed signs (H2 indefinite), the normal form through H4 is a function of the actions, and {} != 0 ({values}); {NOT_LYAPUNOV}",
+            d.name()
+        ),
+        None if nf.order < 2 => format!(
+            "undecided: the frequencies have mixed signs (H2 indefinite) and no H4 is computed at order {} (ask for order 2 or more)",
+            nf.order
+        ),
+        None => format!(
+            "undecided to order {}: the frequencies have mixed signs (H2 indefinite) and neither determinant of H4 is shown non-zero ({values})",
+            2 * nf.order
+        ),
+    };
+    Ok(VerdictN {
+        conclusion: if which.is_some() {
+            Conclusion::InvariantTori
+        } else {
+            Conclusion::Undecided
+        },
+        theorem: None,
+        nondegeneracy: which,
+        isoenergetic: iso_s,
+        kolmogorov: kol_s,
+        uses_normal_form: true,
+        statement,
+    })
 }
 
 #[cfg(test)]
