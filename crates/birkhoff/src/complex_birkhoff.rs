@@ -318,7 +318,10 @@ fn normalize_core<C: ComplexField>(
             return Err(Error::Arity(c.len(), n));
         }
         if let Some(j) = c.iter().position(|c| c.is_zero()) {
-            return Err(Error::DivisionByZero(format!("the multiplier c{} is 0", j + 1)));
+            return Err(Error::DivisionByZero(format!(
+                "the multiplier c{} is 0",
+                j + 1
+            )));
         }
     }
     let xy = xy_vars_n(n)?;

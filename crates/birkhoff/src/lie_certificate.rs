@@ -268,7 +268,7 @@ pub fn certify_n(
     max_degree: u32,
 ) -> Result<Certificate, Rejection> {
     let qp = h.vars();
-    if qp.is_empty() || qp.len() % 2 != 0 {
+    if qp.is_empty() || !qp.len().is_multiple_of(2) {
         return Err(Rejection::Malformed(format!(
             "H in {} variables, not n pairs (q_j, p_j)",
             qp.len()
@@ -376,7 +376,7 @@ pub fn residual<C: ComplexField>(
     max_degree: u32,
 ) -> Result<Residual, Rejection> {
     let qp = h.vars();
-    if qp.is_empty() || qp.len() % 2 != 0 {
+    if qp.is_empty() || !qp.len().is_multiple_of(2) {
         return Err(Rejection::Malformed(format!(
             "H in {} variables, not n pairs (q_j, p_j)",
             qp.len()
@@ -406,7 +406,12 @@ pub fn residual<C: ComplexField>(
     }
     let nf = normal_form_in(normal_form, qp, multipliers)?.truncate(max_degree);
     let diff = &image - &nf;
-    let big = |p: &MPoly<C::Real>| p.coeffs().iter().map(|c| c.to_f64().abs()).fold(0.0, f64::max);
+    let big = |p: &MPoly<C::Real>| {
+        p.coeffs()
+            .iter()
+            .map(|c| c.to_f64().abs())
+            .fold(0.0, f64::max)
+    };
     let ht = h.truncate(max_degree);
     // the worst degree d, each measured against the largest coefficient of H and of the
     // normal form through degree d (odd degrees of the image are pure rounding, so the image

@@ -51,9 +51,7 @@ fn h4_closed_form(omega: &[Rat], a: &Rat, b: &Rat, c: &Rat) -> MPoly<Rat> {
     for s2 in [1i64, -1] {
         for s3 in [1i64, -1] {
             let (s2r, s3r) = (Rat::from(s2), Rat::from(s3));
-            let den = omega[0]
-                .add(&omega[1].mul(&s2r))
-                .add(&omega[2].mul(&s3r));
+            let den = omega[0].add(&omega[1].mul(&s2r)).add(&omega[2].mul(&s3r));
             // k . grad (I1 I2 I3) = I2 I3 + s2 I1 I3 + s3 I1 I2
             let num = &i(1) * &i(2) + (&i(0) * &i(2)).scale(&s2r) + (&i(0) * &i(1)).scale(&s3r);
             let f = a.mul(a).mul(&r("-1/8")).div(&den).unwrap();
@@ -109,7 +107,11 @@ fn cubic_coupling_matches_second_order_perturbation_theory() {
         let cnf = exact(&h, &omega, &[], 4);
         assert!(cnf.blocked.is_none());
         let nf = cnf.to_normal_form().unwrap();
-        assert_eq!(nf.h[2], h4_closed_form(&omega, &r(a), &r(b), &r(c)), "a={a}");
+        assert_eq!(
+            nf.h[2],
+            h4_closed_form(&omega, &r(a), &r(b), &r(c)),
+            "a={a}"
+        );
         // the smallest divisor is |omega1 + omega2 + omega3| = 7/55 (k = +-(1, 1, 1))
         let sd = cnf.smallest_divisor.unwrap();
         assert_eq!(sd.value.re.abs(), r("7/55"));
@@ -218,7 +220,10 @@ fn a_near_resonance_is_detected_by_the_floating_tolerance() {
     let text = format!("{} + q1^2*q2^2", h2_text(&["1", "1", "1/3"]));
     let h = parse_mpoly(&qp3(), &text).unwrap();
     let ex = exact(&h, &[r("1"), r("1"), r("1/3")], &[], 4);
-    assert_eq!(ex.blocked.map(|b| (b.degree, b.divisor_abs)), Some((4, 0.0)));
+    assert_eq!(
+        ex.blocked.map(|b| (b.degree, b.divisor_abs)),
+        Some((4, 0.0))
+    );
 }
 
 #[test]
@@ -247,7 +252,9 @@ mod certificate {
 
     fn xy_term(g: &MPoly<Gauss>, s: &str, c: Gauss) -> MPoly<Gauss> {
         let v = g.vars().clone();
-        let p = parse_mpoly(&v, s).unwrap().map_coeffs(|x| Gauss::from_rat(x.clone()));
+        let p = parse_mpoly(&v, s)
+            .unwrap()
+            .map_coeffs(|x| Gauss::from_rat(x.clone()));
         g + &p.scale(&c)
     }
 

@@ -160,7 +160,11 @@ impl<R: ToF64> FloatDeterminant<R> {
     pub fn rounding_bound(&self, entry_rel_error: f64, unit_roundoff: f64) -> f64 {
         let m = self.size as i32;
         let k = f64::from(m * m) * unit_roundoff;
-        let gamma = if k < 1.0 { k / (1.0 - k) } else { f64::INFINITY };
+        let gamma = if k < 1.0 {
+            k / (1.0 - k)
+        } else {
+            f64::INFINITY
+        };
         ((1.0 + entry_rel_error).powi(m) - 1.0 + gamma) * self.magnitude * (1.0 + 4.0 * k)
     }
     /// Whether `|value|` exceeds [`Self::rounding_bound`]: the exact determinant is then
@@ -202,7 +206,9 @@ fn float_det<R: Ring + ToF64>(m: Vec<Vec<R>>) -> FloatDeterminant<R> {
 }
 
 /// [`kolmogorov`] in floating point, with its magnitude for the non-zero test.
-pub fn kolmogorov_float<R: Ring + ToF64>(h4: &MPoly<R>) -> crate::error::Result<FloatDeterminant<R>> {
+pub fn kolmogorov_float<R: Ring + ToF64>(
+    h4: &MPoly<R>,
+) -> crate::error::Result<FloatDeterminant<R>> {
     Ok(float_det(hessian(h4)?))
 }
 

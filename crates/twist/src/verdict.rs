@@ -367,14 +367,19 @@ fn decide<R: Ring>(
             ),
         });
     }
-    let (iso_s, kol_s) = (iso.as_ref().map(|x| x.1.clone()), kol.as_ref().map(|x| x.1.clone()));
+    let (iso_s, kol_s) = (
+        iso.as_ref().map(|x| x.1.clone()),
+        kol.as_ref().map(|x| x.1.clone()),
+    );
     let which = match (&iso, &kol) {
         (Some((true, _)), _) => Some(Nondegeneracy::Isoenergetic),
         (_, Some((true, _))) => Some(Nondegeneracy::Kolmogorov),
         _ => None,
     };
     let values = match (&iso_s, &kol_s) {
-        (Some(i), Some(k)) => format!("isoenergetic determinant = {i}, Kolmogorov determinant = {k}{precision}"),
+        (Some(i), Some(k)) => {
+            format!("isoenergetic determinant = {i}, Kolmogorov determinant = {k}{precision}")
+        }
         _ => String::new(),
     };
     let statement = match which {

@@ -8,8 +8,7 @@ use kamnf_birkhoff::NormalForm;
 use kamnf_poly::parse::parse_mpoly;
 use kamnf_poly::{Field, Gauss, MPoly, Rat, Ring, ToF64, Vars, C64};
 use kamnf_twist::determinants::{
-    det, hessian, isoenergetic, isoenergetic_float, kolmogorov, kolmogorov_float,
-    twist_determinant,
+    det, hessian, isoenergetic, isoenergetic_float, kolmogorov, kolmogorov_float, twist_determinant,
 };
 use kamnf_twist::verdict::{verdict_n, verdict_n_float, Conclusion, Nondegeneracy, Theorem};
 
@@ -189,17 +188,27 @@ fn verdicts_for_three_dof() {
     assert_eq!(v.nondegeneracy, Some(Nondegeneracy::Isoenergetic));
     assert_eq!(v.isoenergetic.as_deref(), Some("-56"));
     assert_eq!(v.kolmogorov.as_deref(), Some("8"));
-    assert!(v.statement.contains("NOT Lyapunov stability"), "{}", v.statement);
+    assert!(
+        v.statement.contains("NOT Lyapunov stability"),
+        "{}",
+        v.statement
+    );
     assert!(v.statement.contains("Arnold diffusion"));
     // w^T A^-1 w = 0 for A = 2 diag(1, 1, -1), w = (3, 4, -5): isoenergetic 0, Kolmogorov -8
     let v = verdict_n(&nf3(["3", "4", "-5"], "I1^2 + I2^2 - I3^2")).unwrap();
     assert_eq!(v.isoenergetic.as_deref(), Some("0"));
     assert_eq!(v.nondegeneracy, Some(Nondegeneracy::Kolmogorov));
-    assert!(v.statement.contains("Kolmogorov's determinant det(d2H4/dI2) != 0"));
+    assert!(v
+        .statement
+        .contains("Kolmogorov's determinant det(d2H4/dI2) != 0"));
     // H4 = (I1 + I2)^2 with w = (1, -1, 2): both vanish
     let v = verdict_n(&nf3(["1", "-1", "2"], "(I1 + I2)^2")).unwrap();
     assert_eq!(v.conclusion, Conclusion::Undecided);
-    assert!(v.statement.starts_with("undecided to order 4"), "{}", v.statement);
+    assert!(
+        v.statement.starts_with("undecided to order 4"),
+        "{}",
+        v.statement
+    );
     // order 1: undecided; two degrees of freedom: refused (the 2-DOF verdict applies)
     let mut n1 = nf3(["1", "-1", "2"], "0");
     n1.order = 1;
