@@ -131,6 +131,7 @@ fn complex_f64_agrees_with_the_exact_normal_form() {
     let fl = normalize_real::<C64>(&hf, &of, &[], 6).unwrap();
     assert!(fl.unit_roundoff > 0.0 && fl.blocked.is_none());
     let fl = fl.to_real().unwrap();
+    let mut worst = 0.0f64;
     for k in 1..=3 {
         let scale = ex.h[k]
             .coeffs()
@@ -141,6 +142,7 @@ fn complex_f64_agrees_with_the_exact_normal_form() {
         assert_eq!(ex.h[k].len(), fl.h[k].len(), "H{}", 2 * k);
         for (e, c) in ex.h[k].terms() {
             let f = fl.h[k].coeff(&e);
+            worst = worst.max((f - c.to_f64()).abs() / scale);
             assert!(
                 (f - c.to_f64()).abs() <= 1e-13 * scale,
                 "H{} {e:?}: {f} vs {}",
@@ -149,6 +151,7 @@ fn complex_f64_agrees_with_the_exact_normal_form() {
             );
         }
     }
+    eprintln!("C64 against exact, H2..H6: largest difference / largest coefficient = {worst:.1e}");
 }
 
 /// A pair that is canonical only up to a factor: `H = q1^2/4 + p1^2 + ...` has the rational
@@ -324,6 +327,12 @@ mod certificate {
         assert!(res.scale > 0.0 && res.compared_terms > 0, "{res:?}");
         assert!(res.relative() < 1e-13, "{res:?}");
         assert!(res.digits() > 13.0, "{res:?}");
+        eprintln!(
+            "f64 certificate residual: {:.1e} relative at degree {}, {:.1} digits",
+            res.relative(),
+            res.degree,
+            res.digits()
+        );
         // a corrupted generator is seen as a residual of its size
         let mut bad = fl.generators.clone();
         let t = parse_mpoly(bad[4].vars(), "x1^3*y2 + y1^3*x2")
