@@ -6,6 +6,8 @@
 //!   which stops at the first resonant term and says where;
 //! - [`user_hamiltonian`]: a researcher's own 2-DOF polynomial Hamiltonian, read and
 //!   validated, through [`complex_birkhoff`];
+//! - [`linear_normal_form`]: the symplectic map to `sum_j omega_j (Q_j^2 + P_j^2)/2` for any
+//!   quadratic part at an elliptic equilibrium, in floating point or exactly over Q;
 //! - [`lie_certificate`]: the generating functions re-applied by an independent Lie
 //!   transform in real canonical coordinates;
 //! - [`invariant_route`]: the seed paper's specialised route (SO(2) invariants, symbolic in
@@ -24,6 +26,7 @@
 pub mod complex_birkhoff;
 pub mod invariant_route;
 pub mod lie_certificate;
+pub mod linear_normal_form;
 pub mod normal_form;
 pub mod user_hamiltonian;
 
