@@ -32,6 +32,8 @@
 //! the quadratic part is already diagonal, action `I_j` belongs to the problem's j-th pair".
 //! Otherwise the pairs are ordered by decreasing `w_j`.
 
+#![allow(clippy::needless_range_loop)] // (i, j) index matrices throughout
+
 use kamnf_poly::{Field, Int, Rat, Ring, UPoly};
 use std::fmt::Debug;
 
@@ -210,7 +212,7 @@ pub struct ExactLinearNormalForm {
 // Shared helpers
 
 fn check_shape(rows: usize, row_len: impl Fn(usize) -> usize) -> Result<usize, Error> {
-    if rows == 0 || rows % 2 != 0 {
+    if rows == 0 || !rows.is_multiple_of(2) {
         return Err(Error::Shape(format!("{rows} rows")));
     }
     for i in 0..rows {
@@ -234,6 +236,21 @@ fn pairs_decoupled(m: usize, is_zero: impl Fn(usize, usize) -> bool) -> bool {
 // Float route
 
 /// The float route in f64. See [`linear_normal_form_in`].
+///
+/// ```
+/// use kamnf_birkhoff::linear_normal_form::linear_normal_form;
+/// // H2 = (p1^2 + p2^2)/2 + q1^2 + q1 q2 + q2^2, z = (q1, p1, q2, p2): w^2 = 3 and 1
+/// let s = vec![
+///     vec![2.0, 0.0, 1.0, 0.0],
+///     vec![0.0, 1.0, 0.0, 0.0],
+///     vec![1.0, 0.0, 2.0, 0.0],
+///     vec![0.0, 0.0, 0.0, 1.0],
+/// ];
+/// let f = linear_normal_form(&s).unwrap();
+/// assert!((f.omega[0] - 3f64.sqrt()).abs() < 1e-14 && (f.omega[1] - 1.0).abs() < 1e-14);
+/// assert_eq!(f.krein, [1, 1]);
+/// assert!(f.digits().iter().all(|d| *d > 12.0));
+/// ```
 pub fn linear_normal_form(s: &[Vec<f64>]) -> Result<LinearNormalForm<f64>, Error> {
     linear_normal_form_in(s)
 }
@@ -274,15 +291,16 @@ pub fn linear_normal_form_in<R: LnfReal>(s: &[Vec<R>]) -> Result<LinearNormalFor
             sym[j][i] = avg;
         }
     }
-    let (t, omega, problem_order) =
-        if pairs_decoupled(m, |i, j| sym[i][j].to_f64() == 0.0 && sym[i][j] == R::zero()) {
-            let (t, omega) = decoupled_pairs(&sym, n)?;
-            (t, omega, true)
-        } else {
-            let seeds = seed_f64(&sym)?;
-            let (t, omega) = refine(&sym, &seeds)?;
-            (t, omega, false)
-        };
+    let (t, omega, problem_order) = if pairs_decoupled(m, |i, j| {
+        sym[i][j].to_f64() == 0.0 && sym[i][j] == R::zero()
+    }) {
+        let (t, omega) = decoupled_pairs(&sym, n)?;
+        (t, omega, true)
+    } else {
+        let seeds = seed_f64(&sym)?;
+        let (t, omega) = refine(&sym, &seeds)?;
+        (t, omega, false)
+    };
     let residuals = residuals(&sym, &t, &omega);
     let frequency_error = frequency_bound(&sym, &t, &omega, &residuals);
     let krein = omega
@@ -302,15 +320,16 @@ pub fn linear_normal_form_in<R: LnfReal>(s: &[Vec<R>]) -> Result<LinearNormalFor
 /// Each 2x2 block `[[a, c], [c, b]]` on its own: `w = sqrt(ab - c^2)`, `omega = sign(a) w`,
 /// `q = lambda Q - (c / (a lambda)) P`, `p = P / lambda` with `lambda^2 = w / |a|` (a shear,
 /// completing the square in `q`, then a scaling; `det = 1`).
-fn decoupled_pairs<R: LnfReal>(
-    s: &[Vec<R>],
-    n: usize,
-) -> Result<(Vec<Vec<R>>, Vec<R>), Error> {
+fn decoupled_pairs<R: LnfReal>(s: &[Vec<R>], n: usize) -> Result<(Vec<Vec<R>>, Vec<R>), Error> {
     let m = 2 * n;
     let mut t = vec![vec![R::zero(); m]; m];
     let mut omega = Vec::with_capacity(n);
     for j in 0..n {
-        let (a, c, b) = (s[2 * j][2 * j], s[2 * j][2 * j + 1], s[2 * j + 1][2 * j + 1]);
+        let (a, c, b) = (
+            s[2 * j][2 * j],
+            s[2 * j][2 * j + 1],
+            s[2 * j + 1][2 * j + 1],
+        );
         let det = a * b - c * c;
         let scale = (a * b).abs().to_f64() + (c * c).to_f64();
         if det.abs().to_f64() <= 8.0 * R::epsilon() * scale {
@@ -752,8 +771,16 @@ pub fn frequency_bound<R: LnfReal>(
     res: &Residuals<R>,
 ) -> f64 {
     let m = t.len() as f64;
-    let tmax = t.iter().flatten().map(|v| v.abs().to_f64()).fold(0.0, f64::max);
-    let smax = s.iter().flatten().map(|v| v.abs().to_f64()).fold(0.0, f64::max);
+    let tmax = t
+        .iter()
+        .flatten()
+        .map(|v| v.abs().to_f64())
+        .fold(0.0, f64::max);
+    let smax = s
+        .iter()
+        .flatten()
+        .map(|v| v.abs().to_f64())
+        .fold(0.0, f64::max);
     let wmax = omega.iter().map(|v| v.abs().to_f64()).fold(0.0, f64::max);
     let round = m * m * (m + 2.0) * R::epsilon() * tmax * tmax * (smax + 1.0);
     let es = m * res.symplectic.to_f64() + round;
@@ -921,6 +948,18 @@ const SQUARE_SEARCH: i64 = 6;
 
 /// The exact route over Q (module docs; [`ExactLinearNormalForm`] for the multipliers).
 ///
+/// ```
+/// use kamnf_birkhoff::linear_normal_form::linear_normal_form_exact;
+/// use kamnf_poly::Rat;
+/// // H2 = (p1^2 + p2^2)/2 + (5 q1^2 + 8 q1 q2 + 5 q2^2)/2: w^2 = 9 and 1
+/// let s: Vec<Vec<Rat>> = [[5, 0, 4, 0], [0, 1, 0, 0], [4, 0, 5, 0], [0, 0, 0, 1]]
+///     .iter()
+///     .map(|r| r.iter().map(|&x| Rat::from(x)).collect())
+///     .collect();
+/// let f = linear_normal_form_exact(&s).unwrap();
+/// assert_eq!(f.omega, [Rat::from(3), Rat::from(1)]);
+/// ```
+///
 /// Errors: [`LinearNormalFormError::NotExact`] when a frequency is irrational (the caller
 /// falls back to the float route); the spectral errors as in the float route, decided
 /// exactly (Sturm sequences on the characteristic polynomial in `x = -lambda^2`).
@@ -983,7 +1022,10 @@ pub fn linear_normal_form_exact(s: &[Vec<Rat>]) -> Result<ExactLinearNormalForm,
     if d < n {
         let g = UPoly::gcd(&r, &r.derivative());
         return Err(Error::RepeatedFrequencies {
-            frequency: format!("sqrt(x) with x a root of {}", g.show(kamnf_poly::Style::Cas, "x")),
+            frequency: format!(
+                "sqrt(x) with x a root of {}",
+                g.show(kamnf_poly::Style::Cas, "x")
+            ),
             opposite_krein: None,
         });
     }
@@ -995,9 +1037,8 @@ pub fn linear_normal_form_exact(s: &[Vec<Rat>]) -> Result<ExactLinearNormalForm,
                 shown()
             ))
         })?;
-        let w = rat_sqrt(&x).ok_or_else(|| {
-            Error::NotExact(format!("frequency sqrt({x}) is irrational"))
-        })?;
+        let w = rat_sqrt(&x)
+            .ok_or_else(|| Error::NotExact(format!("frequency sqrt({x}) is irrational")))?;
         ws.push(w);
     }
     let a2 = rat_mul(&a, &a);
@@ -1141,7 +1182,11 @@ fn exact_decoupled(s: &[Vec<Rat>], n: usize) -> Result<ExactLinearNormalForm, Er
             .ok_or_else(|| Error::NotExact(format!("frequency sqrt({det}) is irrational")))?;
         let (winv, ainv) = match (w.inv(), a.inv()) {
             (Some(x), Some(y)) => (x, y),
-            _ => return Err(Error::Numerical("a zero diagonal entry with det > 0".into())),
+            _ => {
+                return Err(Error::Numerical(
+                    "a zero diagonal entry with det > 0".into(),
+                ))
+            }
         };
         let mu = a.abs().mul(&winv);
         let ca = c.mul(&ainv);
@@ -1175,7 +1220,9 @@ fn exact_decoupled(s: &[Vec<Rat>], n: usize) -> Result<ExactLinearNormalForm, Er
 fn verify_exact(s: &[Vec<Rat>], f: &ExactLinearNormalForm) -> Result<(), Error> {
     let m = s.len();
     let t = &f.t;
-    let tt: Vec<Vec<Rat>> = (0..m).map(|i| (0..m).map(|j| t[j][i].clone()).collect()).collect();
+    let tt: Vec<Vec<Rat>> = (0..m)
+        .map(|i| (0..m).map(|j| t[j][i].clone()).collect())
+        .collect();
     let jt = j_times(t, |v: &Rat| Ring::neg(v));
     let g = rat_mul(&tt, &jt);
     let k = rat_mul(&tt, &rat_mul(s, t));

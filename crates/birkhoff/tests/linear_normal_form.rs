@@ -2,9 +2,11 @@
 //! diagonal forms, the closed-form frequencies of the Lagrange point L4, exact identities
 //! over Q, and a double-double working type written here.
 
+#![allow(clippy::needless_range_loop)] // (i, j) index matrices
+
 use kamnf_birkhoff::linear_normal_form::{
-    characteristic_polynomial, linear_normal_form, linear_normal_form_exact,
-    linear_normal_form_in, LinearNormalFormError as E, LnfReal,
+    characteristic_polynomial, linear_normal_form, linear_normal_form_exact, linear_normal_form_in,
+    LinearNormalFormError as E, LnfReal,
 };
 use kamnf_poly::{Field, Rat, Ring};
 
@@ -130,7 +132,11 @@ fn eye(m: usize) -> M {
 fn mul(a: &M, b: &M) -> M {
     let m = a.len();
     (0..m)
-        .map(|i| (0..m).map(|j| (0..m).map(|r| a[i][r] * b[r][j]).sum()).collect())
+        .map(|i| {
+            (0..m)
+                .map(|j| (0..m).map(|r| a[i][r] * b[r][j]).sum())
+                .collect()
+        })
         .collect()
 }
 fn tr(a: &M) -> M {
@@ -225,7 +231,10 @@ fn conjugate(omega: &[f64], steps: usize, seed: u64) -> (M, M) {
     let j = jmat(m);
     let mj: M = j.iter().map(|r| r.iter().map(|x| -x).collect()).collect();
     let tinv = mul(&mul(&mj, &tr(&t0)), &j);
-    assert!(max_diff(&mul(&tinv, &t0), &eye(m)) < 1e-10, "T0 is symplectic");
+    assert!(
+        max_diff(&mul(&tinv, &t0), &eye(m)) < 1e-10,
+        "T0 is symplectic"
+    );
     let mut d = vec![vec![0.0; m]; m];
     for (k, w) in omega.iter().enumerate() {
         d[2 * k][2 * k] = *w;
@@ -336,7 +345,9 @@ fn krein_by_cross_product(s: &M, w: f64) -> i8 {
         det3([0, 1, 3]),
         -det3([0, 1, 2]),
     ];
-    let mu: Vec<f64> = (0..4).map(|r| (0..4).map(|c| m2[r][c] * u[c]).sum()).collect();
+    let mu: Vec<f64> = (0..4)
+        .map(|r| (0..4).map(|c| m2[r][c] * u[c]).sum())
+        .collect();
     let un = u.iter().map(|x| x.abs()).fold(0.0, f64::max);
     assert!(mu.iter().all(|x| x.abs() < 1e-8 * un), "u is in the kernel");
     let h: f64 = (0..4)
@@ -355,7 +366,10 @@ fn l4_planar_at_mu_one_hundredth() {
     let s = l4_hessian(mu);
     let f = linear_normal_form(&s).unwrap();
     let w = l4_frequencies(mu);
-    let krein = [krein_by_cross_product(&s, w[0]), krein_by_cross_product(&s, w[1])];
+    let krein = [
+        krein_by_cross_product(&s, w[0]),
+        krein_by_cross_product(&s, w[1]),
+    ];
     // The larger (short-period) frequency has Krein sign +, the smaller (long-period) -:
     // H2 = w1 I1 - w2 I2.
     assert_eq!(krein, [1, -1]);
@@ -418,7 +432,6 @@ fn l4_spatial_adds_the_vertical_oscillator() {
 #[test]
 fn l4_beyond_routh_is_not_elliptic() {
     // mu = 0.05 > mu_R: 1 - 27 mu (1 - mu) < 0, a complex quadruple.
-    assert!(1.0 - 27.0 * 0.05 * 0.95 < 0.0);
     match linear_normal_form(&l4_hessian(0.05)) {
         Err(E::NotElliptic { eigenvalues }) => assert_eq!(eigenvalues.len(), 4),
         other => panic!("{other:?}"),
@@ -563,7 +576,9 @@ fn qmul(a: &Q, b: &Q) -> Q {
 }
 fn qtr(a: &Q) -> Q {
     let m = a.len();
-    (0..m).map(|i| (0..m).map(|j| a[j][i].clone()).collect()).collect()
+    (0..m)
+        .map(|i| (0..m).map(|j| a[j][i].clone()).collect())
+        .collect()
 }
 fn qeye(m: usize) -> Q {
     (0..m)
@@ -607,7 +622,10 @@ fn exact_conjugate(omega: &[Rat]) -> Q {
         e[3][0] = r(1, 1);
     });
     let j = qj(m);
-    let mj: Q = j.iter().map(|row| row.iter().map(|x| x.neg()).collect()).collect();
+    let mj: Q = j
+        .iter()
+        .map(|row| row.iter().map(|x| x.neg()).collect())
+        .collect();
     let tinv = qmul(&qmul(&mj, &qtr(&t0)), &j);
     assert_eq!(qmul(&tinv, &t0), qeye(m));
     let mut d = vec![vec![Rat::zero(); m]; m];
@@ -726,7 +744,10 @@ fn exact_route_errors() {
         vec![z(), z(), Rat::from(1), z()],
         vec![z(), z(), z(), Rat::from(1)],
     ];
-    assert!(matches!(linear_normal_form_exact(&irr), Err(E::NotExact(_))));
+    assert!(matches!(
+        linear_normal_form_exact(&irr),
+        Err(E::NotExact(_))
+    ));
     // H2 = q1^2 + q1 q2 + q2^2 + (p1^2 + p2^2)/2: w^2 = 1, 3, so w = sqrt(3) is not exact.
     let c = vec![
         vec![Rat::from(2), z(), Rat::from(1), z()],
