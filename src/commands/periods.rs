@@ -6,12 +6,12 @@ use crate::output::{json, latex_document, Format};
 use crate::Outcome;
 use kamnf_birkhoff::consolidate::symbolic_fast;
 use kamnf_birkhoff::invariant_route::route::MAX_ORDER;
-use kamnf_periodcheck::float::{to_fixed, to_sci};
+use kamnf_poly::real::{to_fixed, to_sci};
 use kamnf_periodcheck::nf_period::NfNumeric;
 use kamnf_periodcheck::plot::{figure, Series};
 use kamnf_periodcheck::reduced::Coords;
 use kamnf_periodcheck::table::{compute, Config, Table};
-use kamnf_periodcheck::{input, Real, DD};
+use kamnf_periodcheck::{input, Working, DD};
 use kamnf_poly::{MPoly, Param};
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
@@ -81,13 +81,13 @@ impl Default for Args {
     }
 }
 
-fn list<R: Real>(flag: &str, s: &str) -> Result<Vec<R>, String> {
+fn list<R: Working>(flag: &str, s: &str) -> Result<Vec<R>, String> {
     s.split(',')
         .map(|x| input::eval::<R>(x.trim()).map_err(|e| format!("--{flag}: {e}")))
         .collect()
 }
 
-fn pair<R: Real>(flag: &str, s: &str) -> Result<[R; 2], String> {
+fn pair<R: Working>(flag: &str, s: &str) -> Result<[R; 2], String> {
     let v = list::<R>(flag, s)?;
     match v[..] {
         [a, b] => Ok([a, b]),
@@ -118,7 +118,7 @@ pub fn parse_orders(s: &str) -> Result<Vec<u32>, String> {
     Ok(out)
 }
 
-fn config<R: Real>(a: &Args, orders: &[u32]) -> Result<Config<R>, String> {
+fn config<R: Working>(a: &Args, orders: &[u32]) -> Result<Config<R>, String> {
     let one = |flag: &str, s: &str| input::eval::<R>(s).map_err(|e| format!("--{flag}: {e}"));
     let eps = list::<R>("eps", &a.eps)?;
     if let Some(e) = eps
@@ -143,7 +143,7 @@ fn config<R: Real>(a: &Args, orders: &[u32]) -> Result<Config<R>, String> {
 }
 
 /// Every digit the precision carries: fixed notation near 1, scientific otherwise.
-fn full<R: Real>(x: R) -> String {
+fn full<R: Working>(x: R) -> String {
     let v = x.to_f64().abs();
     if (1e-3..1e3).contains(&v) {
         let mag = v.log10().floor() as i32;
@@ -192,7 +192,7 @@ struct Json {
 const CONVENTION: &str = "q = eps*q0, u = eps*p0 in eq. (HamToBeNormaled); T = period of the SO(2)-reduced motion (first return of the invariants w1..w4); T^nf_2i = 2*pi*m/|dH^nf_2i/dw1 + dH^nf_2i/dw2| at the same energy H-H(0) and momentum J = -w1+w2, m = 4(f1-f2)(f1+f2); r_2i = ln|d(eps')/d(eps)|/ln(eps'/eps) with eps' the next eps (log2 of the ratio when eps doubles), d = T^nf_2i - T";
 
 /// The JSON document of `--format json`, typed (the report embeds it as it is).
-pub fn json_doc<R: Real>(a: &Args, t: &Table<R>) -> impl Serialize {
+pub fn json_doc<R: Working>(a: &Args, t: &Table<R>) -> impl Serialize {
     let params: BTreeMap<&'static str, String> = [
         ("f1", a.f1.clone()),
         ("f2", a.f2.clone()),
@@ -234,7 +234,7 @@ pub fn json_doc<R: Real>(a: &Args, t: &Table<R>) -> impl Serialize {
     }
 }
 
-pub fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
+pub fn render<R: Working>(a: &Args, t: &Table<R>) -> Result<String, String> {
     Ok(match a.format {
         Format::Json => json(&json_doc(a, t)),
         Format::Text => {
@@ -272,7 +272,7 @@ pub fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
 }
 
 /// One table of T/T0 and one per order (T^nf/T0 and r), so that every digit fits the page.
-pub fn latex_body<R: Real>(t: &Table<R>) -> String {
+pub fn latex_body<R: Working>(t: &Table<R>) -> String {
     let mut s = format!(
         "\\section*{{Period check (Table nf-ok-table)}}\n$T_0 = 2\\pi/(f_1 - f_2) = {}$.\n\n\\begin{{center}}\\footnotesize\n\\begin{{tabular}}{{|l|l|}}\n\\hline\n$\\epsilon$ & $T(\\epsilon)/T_0$\\\\\n\\hline\n",
         full(t.t0)
@@ -303,7 +303,7 @@ pub fn latex_body<R: Real>(t: &Table<R>) -> String {
 }
 
 /// The log-log plot of |T^nf_2i - T|/T0 against eps.
-pub fn plot<R: Real>(t: &Table<R>) -> kamnf_plot::Figure {
+pub fn plot<R: Working>(t: &Table<R>) -> kamnf_plot::Figure {
     let series: Vec<Series> = t
         .orders
         .iter()
@@ -326,7 +326,7 @@ pub fn plot<R: Real>(t: &Table<R>) -> kamnf_plot::Figure {
     )
 }
 
-fn run_in<R: Real>(a: &Args, orders: &[u32], h: &[MPoly<Param>]) -> Result<String, String> {
+fn run_in<R: Working>(a: &Args, orders: &[u32], h: &[MPoly<Param>]) -> Result<String, String> {
     let cfg = config::<R>(a, orders)?;
     kamnf_periodcheck::hamiltonian::Model::new(cfg.f1, cfg.f2, cfg.mu)?;
     let nf = NfNumeric::from_symbolic(h, cfg.f1, cfg.f2, cfg.mu)?;

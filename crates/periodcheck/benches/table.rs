@@ -5,10 +5,10 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use kamnf_periodcheck::nf_period::NfNumeric;
 use kamnf_periodcheck::table::{compute, Config};
-use kamnf_periodcheck::{Real, DD};
+use kamnf_periodcheck::{Working, DD};
 use kamnf_poly::{MPoly, Param};
 
-fn table<R: Real>(h: &[MPoly<Param>]) -> R {
+fn table<R: Working>(h: &[MPoly<Param>]) -> R {
     let cfg = Config::<R>::paper();
     let nf = NfNumeric::from_symbolic(h, cfg.f1, cfg.f2, cfg.mu).unwrap();
     let t = compute(&cfg, &nf, |_, _| {}).unwrap();

@@ -1,7 +1,7 @@
 //! Convergence study of T(eps)/T0 over the integrator settings (stages K, tolerance), f64
 //! and double-double: `cargo run --release -p kamnf-periodcheck --example convergence`.
-use kamnf_periodcheck::{hamiltonian::Model, reduced::*, table::Config, Real, DD};
-fn go<R: Real>(stages: usize, rtol: f64) {
+use kamnf_periodcheck::{hamiltonian::Model, reduced::*, table::Config, Working, DD};
+fn go<R: Working>(stages: usize, rtol: f64) {
     let c = Config::<R>::paper();
     let m = Model::new(c.f1, c.f2, c.mu).unwrap();
     let t = std::time::Instant::now();

@@ -10,7 +10,7 @@
 //! ```
 //! (q1, q2, u1, u2) are canonical: dq/dt = dH/du, du/dt = -dH/dq.
 
-use crate::float::Real;
+use crate::working::Working;
 
 /// A phase point (q1, q2, u1, u2).
 pub type State<R> = [R; 4];
@@ -29,7 +29,7 @@ pub struct Model<R> {
     pub k: R,
 }
 
-impl<R: Real> Model<R> {
+impl<R: Working> Model<R> {
     /// The model; `f1 > f2 > 0` is required (the paper's standing assumption).
     pub fn new(f1: R, f2: R, mu: R) -> Result<Model<R>, crate::Error> {
         if !(f2 > R::zero()) || !(f1 > f2) {
@@ -174,9 +174,9 @@ impl<R: Real> Model<R> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dd::DD;
+    use kamnf_poly::{Real, DD};
 
-    fn paper<R: Real>() -> Model<R> {
+    fn paper<R: Working>() -> Model<R> {
         let f1 = R::from_f64(5.0).sqrt() / R::from_f64(2.0);
         Model::new(f1, R::one(), R::from_f64(0.5)).unwrap()
     }

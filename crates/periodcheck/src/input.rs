@@ -3,7 +3,7 @@
 //! digits in double-double).
 
 use crate::error::Error;
-use crate::float::Real;
+use crate::working::Working;
 use kamnf_poly::parse::{parse, Target};
 use kamnf_poly::Rat;
 
@@ -11,7 +11,7 @@ use kamnf_poly::Rat;
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Value<R>(R);
 
-impl<R: Real> Target for Value<R> {
+impl<R: Working> Target for Value<R> {
     type Error = Error;
     fn number(&self, r: Rat) -> Self {
         Value(R::from_rat(&r))
@@ -62,7 +62,7 @@ impl<R: Real> Target for Value<R> {
 }
 
 /// Evaluates `s`; the error is one line naming the problem.
-pub fn eval<R: Real>(s: &str) -> Result<R, Error> {
+pub fn eval<R: Working>(s: &str) -> Result<R, Error> {
     let v = parse(&Value(R::zero()), s)?.0;
     if !v.is_finite() {
         const SHOWN: usize = 60;
@@ -78,7 +78,7 @@ pub fn eval<R: Real>(s: &str) -> Result<R, Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dd::DD;
+    use kamnf_poly::{Real, DD};
 
     #[test]
     fn evaluates_expressions() {

@@ -9,7 +9,7 @@
 //! All coefficients are small rationals, so the method is equally accurate in `f64` and in
 //! double-double: no transcribed Butcher tableau limits the precision.
 
-use crate::float::Real;
+use crate::working::Working;
 
 /// The extrapolation coefficients for `K` stages.
 #[derive(Clone, Debug)]
@@ -56,7 +56,7 @@ pub trait Event<R, const N: usize> {
     fn rate(&self, x: &[R; N], fx: &[R; N]) -> R;
 }
 
-impl<R: Real> Gbs<R> {
+impl<R: Working> Gbs<R> {
     pub fn new(stages: usize) -> Gbs<R> {
         let k = stages.max(2);
         let n: Vec<usize> = (1..=k).map(|j| 2 * j).collect();
@@ -187,7 +187,7 @@ pub struct Hit<R, const N: usize> {
     pub x: [R; N],
 }
 
-impl<R: Real> Solver<R> {
+impl<R: Working> Solver<R> {
     /// A solver with the stage count and tolerance suited to `R` (`R::GBS_STAGES`,
     /// `R::GBS_RTOL`: the estimate is the error of the order-(2K-2) entry, far above the
     /// error of the accepted order-2K one, and must stay above rounding noise).
@@ -362,15 +362,15 @@ impl<R: Real> Solver<R> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dd::DD;
+    use kamnf_poly::{Real, DD};
 
     /// Harmonic oscillator x'' = -x.
-    fn osc<R: Real>(x: &[R; 2]) -> Option<[R; 2]> {
+    fn osc<R: Working>(x: &[R; 2]) -> Option<[R; 2]> {
         Some([x[1], -x[0]])
     }
 
     struct Crossing;
-    impl<R: Real> Event<R, 2> for Crossing {
+    impl<R: Working> Event<R, 2> for Crossing {
         fn value(&self, x: &[R; 2]) -> R {
             x[1]
         }
@@ -405,7 +405,7 @@ mod tests {
         for_precision::<DD>(1e-26);
     }
 
-    fn for_precision<R: Real>(tol: f64) {
+    fn for_precision<R: Working>(tol: f64) {
         let s = Solver::<R>::for_precision(R::from_f64(0.5));
         let x0 = [R::one(), R::zero()];
         let hit = s

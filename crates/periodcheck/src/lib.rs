@@ -22,18 +22,17 @@
 // Columns are indexed in parallel arrays (printed, computed, orders).
 #![allow(clippy::needless_range_loop)]
 
-pub mod dd;
 pub mod error;
-pub mod float;
 pub mod hamiltonian;
 pub mod input;
 pub mod integrator;
 
-pub use dd::DD;
+pub use kamnf_poly::{Real, DD};
 pub use error::Error;
-pub use float::Real;
+pub use working::Working;
 pub mod nf_period;
 pub mod paper;
 pub mod plot;
 pub mod reduced;
 pub mod table;
+pub mod working;

@@ -20,7 +20,7 @@
 //! original coordinates.
 
 use crate::error::Error;
-use crate::float::Real;
+use crate::working::Working;
 use crate::hamiltonian::Model;
 use kamnf_poly::{MPoly, Param, Rat};
 
@@ -30,7 +30,7 @@ pub struct NfNumeric<R> {
     pub parts: Vec<Vec<(u32, u32, R)>>,
 }
 
-fn eval_rat_poly<R: Real>(
+fn eval_rat_poly<R: Working>(
     p: &MPoly<Rat>,
     at: &dyn Fn(&str) -> Result<R, Error>,
 ) -> Result<R, Error> {
@@ -38,7 +38,9 @@ fn eval_rat_poly<R: Real>(
     let vals: Vec<R> = names.iter().map(|n| at(n)).collect::<Result<_, _>>()?;
     let mut s = R::zero();
     for (e, c) in p.terms() {
-        let mut t = R::from_rat(c);
+        // numerator / denominator in working precision, as the period table was computed
+        // (not the correctly rounded `from_rat`: the table's digits stay bit for bit)
+        let mut t = R::from_int(&c.numer()) / R::from_int(&c.denom());
         for (i, &k) in e.iter().enumerate() {
             if k > 0 {
                 t *= vals[i].powi(k);
@@ -50,7 +52,7 @@ fn eval_rat_poly<R: Real>(
 }
 
 /// A parametric coefficient (numerator over powers of designated factors) at (f1, f2, mu).
-pub fn eval_param<R: Real>(c: &Param, f1: R, f2: R, mu: R) -> Result<R, Error> {
+pub fn eval_param<R: Working>(c: &Param, f1: R, f2: R, mu: R) -> Result<R, Error> {
     let at = |n: &str| -> Result<R, Error> {
         match n {
             "f1" => Ok(f1),
@@ -79,7 +81,7 @@ pub fn eval_param<R: Real>(c: &Param, f1: R, f2: R, mu: R) -> Result<R, Error> {
     Ok(v)
 }
 
-impl<R: Real> NfNumeric<R> {
+impl<R: Working> NfNumeric<R> {
     /// From the symbolic `h[k] = H_{2k}` in (w1, w2) (as `kamnf_birkhoff::symbolic` returns).
     pub fn from_symbolic(h: &[MPoly<Param>], f1: R, f2: R, mu: R) -> Result<NfNumeric<R>, Error> {
         let parts = h

@@ -2,7 +2,7 @@
 //! comparison are in `kamnf-paper` (`kamnf_paper::period_table`): this crate computes, it
 //! quotes nothing.
 
-use crate::dd::DD;
+use kamnf_poly::DD;
 use crate::nf_period::NfNumeric;
 use crate::table::{compute, Config, Table};
 

@@ -15,7 +15,7 @@
 //! eq. (HamToBeNormaled) (see [`Coords`]); this is what reproduces Table nf-ok-table.
 
 use crate::error::Error;
-use crate::float::Real;
+use crate::working::Working;
 use crate::hamiltonian::{Model, State};
 use crate::integrator::{Event, IntegError, Solver};
 
@@ -31,7 +31,7 @@ pub enum Coords {
 }
 
 /// The initial state for `eps, q0, p0`.
-pub fn initial_state<R: Real>(
+pub fn initial_state<R: Working>(
     m: &Model<R>,
     coords: Coords,
     eps: R,
@@ -52,7 +52,7 @@ pub struct Section<R> {
     r: R,
 }
 
-impl<R: Real> Section<R> {
+impl<R: Working> Section<R> {
     pub fn through(model: &Model<R>, x0: &State<R>) -> Section<R> {
         let w = model.invariants(x0);
         let n = w[2] * w[2] + w[3] * w[3];
@@ -67,7 +67,7 @@ impl<R: Real> Section<R> {
     }
 }
 
-impl<R: Real> Event<R, 4> for Section<R> {
+impl<R: Working> Event<R, 4> for Section<R> {
     fn value(&self, x: &State<R>) -> R {
         let w = self.model.invariants(x);
         self.a0 * w[3] - self.b0 * w[2]
@@ -92,13 +92,13 @@ pub struct Period<R> {
 
 /// The period of the reduced motion through `x0`, with the integrator settings of the
 /// precision (`R::GBS_STAGES` stages, tolerance `R::GBS_RTOL`).
-pub fn reduced_period<R: Real>(m: &Model<R>, x0: &State<R>) -> Result<Period<R>, Error> {
+pub fn reduced_period<R: Working>(m: &Model<R>, x0: &State<R>) -> Result<Period<R>, Error> {
     reduced_period_with(m, x0, R::GBS_STAGES, R::GBS_RTOL)
 }
 
 /// [`reduced_period`] with a given number of extrapolation stages and step tolerance (for
 /// convergence studies).
-pub fn reduced_period_with<R: Real>(
+pub fn reduced_period_with<R: Working>(
     m: &Model<R>,
     x0: &State<R>,
     stages: usize,
@@ -154,9 +154,9 @@ pub fn reduced_period_with<R: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dd::DD;
+    use kamnf_poly::{Real, DD};
 
-    fn paper<R: Real>() -> Model<R> {
+    fn paper<R: Working>() -> Model<R> {
         Model::new(
             R::from_f64(5.0).sqrt() / R::from_f64(2.0),
             R::one(),
@@ -164,7 +164,7 @@ mod tests {
         )
         .unwrap()
     }
-    fn x0<R: Real>(m: &Model<R>, eps: f64, c: Coords) -> State<R> {
+    fn x0<R: Working>(m: &Model<R>, eps: f64, c: Coords) -> State<R> {
         let q0 = [R::from_f64(0.5), R::one()];
         let p0 = [R::from_f64(-0.75), R::zero()];
         initial_state(m, c, R::from_f64(eps), q0, p0)

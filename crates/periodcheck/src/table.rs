@@ -6,7 +6,7 @@
 //! `r = ln|d_{j+1}/d_j| / ln(eps_{j+1}/eps_j)`, which is the same number when eps doubles.
 
 use crate::error::Error;
-use crate::float::Real;
+use crate::working::Working;
 use crate::hamiltonian::Model;
 use crate::nf_period::NfNumeric;
 use crate::reduced::{initial_state, reduced_period, Coords};
@@ -25,7 +25,7 @@ pub struct Config<R> {
     pub coords: Coords,
 }
 
-impl<R: Real> Config<R> {
+impl<R: Working> Config<R> {
     /// The paper's data: f1 = sqrt(5)/2, f2 = 1, mu = 1/2, q0 = (0.5, 1.0), p0 = (-0.75, 0),
     /// eps = 0.0001 * 2^j (j = 0..4), orders 4, 6, 8.
     pub fn paper() -> Config<R> {
@@ -71,7 +71,7 @@ pub struct Table<R> {
 }
 
 /// One row of the table without the r values.
-pub fn row<R: Real>(
+pub fn row<R: Working>(
     m: &Model<R>,
     cfg: &Config<R>,
     nf: &NfNumeric<R>,
@@ -110,7 +110,7 @@ pub fn row<R: Real>(
 }
 
 /// The observed order between two rows.
-pub fn observed_order<R: Real>(eps_a: R, d_a: R, eps_b: R, d_b: R) -> Option<f64> {
+pub fn observed_order<R: Working>(eps_a: R, d_a: R, eps_b: R, d_b: R) -> Option<f64> {
     if d_a == R::zero() || d_b == R::zero() {
         return None;
     }
@@ -121,7 +121,7 @@ pub fn observed_order<R: Real>(eps_a: R, d_a: R, eps_b: R, d_b: R) -> Option<f64
 }
 
 /// The whole table; `progress(j, n)` is called before row j of n.
-pub fn compute<R: Real>(
+pub fn compute<R: Working>(
     cfg: &Config<R>,
     nf: &NfNumeric<R>,
     mut progress: impl FnMut(usize, usize),

@@ -26,13 +26,14 @@ pub mod mpoly;
 pub mod param;
 pub mod parse;
 pub mod rat;
+pub mod real;
 pub mod ring;
 pub mod series;
 pub mod sturm;
 pub mod upoly;
 
 pub use cdpoly::{CdGauss, CdPoly};
-pub use float::C64;
+pub use float::{C64, CDD};
 pub use gauss::Gauss;
 pub use int::Int;
 pub use mpoly::{MPoly, Show, Style, Vars};
@@ -40,6 +41,7 @@ pub use param::{Param, ParamSpace};
 pub use series::Series;
 
 pub use rat::Rat;
+pub use real::{Real, DD};
 pub use ring::{Field, Ring, ToF64};
 pub use upoly::UPoly;
 
