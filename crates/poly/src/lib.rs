@@ -19,6 +19,7 @@
 mod ops;
 
 pub mod cdpoly;
+pub mod expr;
 pub mod float;
 pub mod gauss;
 pub mod int;
@@ -29,16 +30,19 @@ pub mod rat;
 pub mod real;
 pub mod ring;
 pub mod series;
+pub mod taylor;
 pub mod sturm;
 pub mod upoly;
 
 pub use cdpoly::{CdGauss, CdPoly};
+pub use expr::{Expr, Func};
 pub use float::{C64, CDD};
 pub use gauss::Gauss;
 pub use int::Int;
 pub use mpoly::{MPoly, Show, Style, Vars};
 pub use param::{Param, ParamSpace};
 pub use series::Series;
+pub use taylor::{expand, expand_with, TaylorField};
 
 pub use rat::Rat;
 pub use real::{Real, DD};
@@ -78,4 +82,13 @@ pub enum Error {
     /// Polynomials over different variable lists combined (see `MPoly::try_add`).
     #[error("variables differ: ({0}) against ({1})")]
     VariablesDiffer(String, String),
+    /// An exact computation met an irrational value, e.g. `sqrt(2)`.
+    #[error("{0} is not rational: compute in floating point (--precision dd or f64)")]
+    NotRational(String),
+    /// A function outside its domain, e.g. `log(-1)` or `sqrt(-2)`; the message says which.
+    #[error("{0}")]
+    Domain(String),
+    /// An expression nested deeper than the evaluators walk (after substitutions).
+    #[error("expression nested more than {0} levels deep")]
+    TooDeep(usize),
 }

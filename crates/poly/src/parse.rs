@@ -2,10 +2,12 @@
 //! notation users type (`3/2*a1^2*nu - 4*(a1 + a2)^3`, `0.5`, `2.5E+4`, `sqrt(5)/2`).
 //!
 //! Grammar: `expr = term (('+'|'-') term)*`, `term = unary (('*'|'/') unary)*`,
-//! `unary = ('-'|'+') unary | power`, `power = atom ('^' integer)?`,
-//! `atom = number | name '(' expr ')' | name | '(' expr ')'`. Numbers are integers, decimals
-//! and scientific notation (`1e-3`), all read exactly as rationals; what a name or a
-//! function call means is up to the [`Target`] the expression is read into.
+//! `unary = ('-'|'+') unary | power`, `power = atom ('^' exponent)?`,
+//! `exponent = '-'? (number | '(' expr ')')` with a constant rational value (`x^2`,
+//! `x^-1`, `x^0.5`, `x^(-1/2)`), `atom = number | name '(' expr ')' | name | '(' expr ')'`.
+//! Numbers are integers, decimals and scientific notation (`1e-3`), all read exactly as
+//! rationals; what a name or a function call means is up to the [`Target`] the expression is
+//! read into, as are exponents other than non-negative integers ([`Target::powr`]).
 
 use crate::mpoly::{MPoly, Vars};
 use crate::param::{Param, ParamSpace};
@@ -36,9 +38,76 @@ pub trait Target: Sized + Clone {
     fn mul(&self, o: &Self) -> Self;
     fn div(&self, o: &Self) -> Result<Self, Self::Error>;
     fn pow(&self, e: u32) -> Self;
+    /// `self^e` for an exponent that is not a non-negative integer (`x^-1`, `x^(1/2)`); only
+    /// targets with such powers have it.
+    fn powr(&self, e: &Rat) -> Result<Self, Self::Error> {
+        Err(Error::Parse(format!(
+            "exponent {e}: only non-negative integer exponents here"
+        ))
+        .into())
+    }
     /// `-self` (a target with a signed zero keeps it apart from `0 - self`).
     fn neg(&self) -> Self {
         self.number(Rat::zero()).sub(self)
+    }
+    /// `*self = self + o`, the step of a sum: a target that collects terms (an expression
+    /// tree) appends in place rather than copying what it has.
+    fn push_add(&mut self, o: Self) {
+        *self = self.add(&o);
+    }
+    /// `*self = self - o`.
+    fn push_sub(&mut self, o: Self) {
+        *self = self.sub(&o);
+    }
+    /// `*self = self * o`.
+    fn push_mul(&mut self, o: Self) {
+        *self = self.mul(&o);
+    }
+    /// `*self = self / o`.
+    fn push_div(&mut self, o: Self) -> Result<(), Self::Error> {
+        *self = self.div(&o)?;
+        Ok(())
+    }
+}
+
+/// An exponent's value: a constant rational, read with the same grammar.
+#[derive(Clone, Debug)]
+struct Exponent(Rat);
+
+impl Target for Exponent {
+    type Error = Error;
+    fn number(&self, r: Rat) -> Self {
+        Exponent(r)
+    }
+    fn name(&self, n: &str) -> Result<Self, Error> {
+        Err(Error::Parse(format!(
+            "'{n}' in an exponent: exponents are rational numbers"
+        )))
+    }
+    fn call(&self, name: &str, _arg: Self) -> Result<Self, Error> {
+        self.name(name)
+    }
+    fn add(&self, o: &Self) -> Self {
+        Exponent(Ring::add(&self.0, &o.0))
+    }
+    fn sub(&self, o: &Self) -> Self {
+        Exponent(Ring::sub(&self.0, &o.0))
+    }
+    fn mul(&self, o: &Self) -> Self {
+        Exponent(Ring::mul(&self.0, &o.0))
+    }
+    fn div(&self, o: &Self) -> Result<Self, Error> {
+        Field::div(&self.0, &o.0)
+            .map(Exponent)
+            .ok_or_else(|| Error::DivisionByZero("in an exponent".into()))
+    }
+    fn pow(&self, e: u32) -> Self {
+        Exponent(Ring::pow(&self.0, e))
+    }
+    fn powr(&self, e: &Rat) -> Result<Self, Error> {
+        Err(Error::Parse(format!(
+            "exponent {e} of an exponent: write the exponent as one rational"
+        )))
     }
 }
 
@@ -139,7 +208,7 @@ struct Parser<'a, T> {
     depth: usize,
 }
 
-impl<T: Target> Parser<'_, T> {
+impl<'a, T: Target> Parser<'a, T> {
     /// Runs `f` one nesting level deeper, refusing to go past [`MAX_NESTING`].
     fn nested(&mut self, f: impl FnOnce(&mut Self) -> Result<T, T::Error>) -> Result<T, T::Error> {
         if self.depth >= MAX_NESTING {
@@ -178,7 +247,11 @@ impl<T: Target> Parser<'_, T> {
         while let Some(c @ (b'+' | b'-')) = self.peek() {
             self.i += 1;
             let t = self.term()?;
-            v = if c == b'+' { v.add(&t) } else { v.sub(&t) };
+            if c == b'+' {
+                v.push_add(t);
+            } else {
+                v.push_sub(t);
+            }
         }
         Ok(v)
     }
@@ -187,7 +260,11 @@ impl<T: Target> Parser<'_, T> {
         while let Some(c @ (b'*' | b'/')) = self.peek() {
             self.i += 1;
             let t = self.unary()?;
-            v = if c == b'*' { v.mul(&t) } else { v.div(&t)? };
+            if c == b'*' {
+                v.push_mul(t);
+            } else {
+                v.push_div(t)?;
+            }
         }
         Ok(v)
     }
@@ -207,22 +284,67 @@ impl<T: Target> Parser<'_, T> {
     }
     fn power(&mut self) -> Result<T, T::Error> {
         let base = self.atom()?;
-        if self.peek() == Some(b'^') {
+        if self.peek() != Some(b'^') {
+            return Ok(base);
+        }
+        self.i += 1;
+        let at = self.i;
+        let e = self.exponent()?;
+        if e.is_negative() || !e.is_integer() {
+            return base.powr(&e);
+        }
+        match e.numer().as_i64() {
+            Some(n) if n <= 10_000 => Ok(base.pow(n as u32)),
+            _ => Err(self.err_at("exponent too large", at).into()),
+        }
+    }
+    /// The constant after `^`: an optional `-`, then a number or a parenthesised
+    /// expression read as a rational.
+    fn exponent(&mut self) -> Result<Rat, Error> {
+        match self.peek() {
+            Some(b'-') => {
+                self.i += 1;
+                if self.peek() == Some(b'-') {
+                    return Err(self.err("expected a number after '^-'"));
+                }
+                Ok(self.exponent()?.neg())
+            }
+            Some(b'(') => {
+                let mut sub = Parser {
+                    s: self.s,
+                    i: self.i,
+                    ctx: &Exponent(Rat::zero()),
+                    src: self.src,
+                    depth: self.depth,
+                };
+                let v = sub.parenthesised()?;
+                self.i = sub.i;
+                Ok(v.0)
+            }
+            Some(c) if c.is_ascii_digit() || c == b'.' => Ok(self.number_literal()?.1),
+            _ => Err(self.err("expected an exponent: a number or a parenthesised rational")),
+        }
+    }
+    /// A literal `digits[.digits][(e|E)[+-]digits]` at `i`: its text and exact value.
+    fn number_literal(&mut self) -> Result<(&'a str, Rat), Error> {
+        let start = self.i;
+        let digit = |s: &[u8], k: usize| s.get(k).is_some_and(u8::is_ascii_digit);
+        while self.i < self.s.len() && (self.s[self.i].is_ascii_digit() || self.s[self.i] == b'.')
+        {
             self.i += 1;
-            self.ws();
-            let start = self.i;
-            while self.i < self.s.len() && self.s[self.i].is_ascii_digit() {
+        }
+        if matches!(self.s.get(self.i), Some(b'e' | b'E')) {
+            self.i += 1;
+            if matches!(self.s.get(self.i), Some(b'+' | b'-')) {
                 self.i += 1;
             }
-            let e: u32 = self.src[start..self.i]
-                .parse()
-                .map_err(|_| self.err("expected a non-negative integer exponent"))?;
-            if e > 10_000 {
-                return Err(self.err("exponent too large").into());
+            while digit(self.s, self.i) {
+                self.i += 1;
             }
-            return Ok(base.pow(e));
         }
-        Ok(base)
+        let text = &self.src[start..self.i];
+        let r = literal_value(text).map_err(|m| self.err_at(&m, start))?;
+        Ok((text, r))
     }
     /// `(expr)`, the `(` not yet read.
     fn parenthesised(&mut self) -> Result<T, T::Error> {
@@ -238,24 +360,7 @@ impl<T: Target> Parser<'_, T> {
         match self.peek() {
             Some(b'(') => self.parenthesised(),
             Some(c) if c.is_ascii_digit() || c == b'.' => {
-                let start = self.i;
-                let digit = |s: &[u8], k: usize| s.get(k).is_some_and(u8::is_ascii_digit);
-                while self.i < self.s.len()
-                    && (self.s[self.i].is_ascii_digit() || self.s[self.i] == b'.')
-                {
-                    self.i += 1;
-                }
-                if matches!(self.s.get(self.i), Some(b'e' | b'E')) {
-                    self.i += 1;
-                    if matches!(self.s.get(self.i), Some(b'+' | b'-')) {
-                        self.i += 1;
-                    }
-                    while digit(self.s, self.i) {
-                        self.i += 1;
-                    }
-                }
-                let text = &self.src[start..self.i];
-                let r = literal_value(text).map_err(|m| self.err_at(&m, start))?;
+                let (text, r) = self.number_literal()?;
                 self.ctx.literal(text, r)
             }
             Some(c) if c.is_ascii_alphabetic() => {
