@@ -16,7 +16,33 @@ use std::fmt;
 use std::sync::Arc;
 
 /// The deepest tree the evaluators walk: a few substitutions of parser-made trees.
-pub const MAX_DEPTH: usize = 2000;
+pub const MAX_DEPTH: usize = 1000;
+
+/// Trees up to this depth are walked on the caller's stack; deeper ones on a thread of
+/// [`DEEP_STACK`] bytes (a debug build spends a few kilobytes per level, and a test
+/// thread has 2 MB).
+const SHALLOW: usize = 64;
+const DEEP_STACK: usize = 64 << 20;
+
+/// Runs the recursive walk `f` of a tree of depth `depth` where its recursion fits.
+pub(crate) fn on_stack_for<T: Send>(
+    depth: usize,
+    f: impl FnOnce() -> Result<T, Error> + Send,
+) -> Result<T, Error> {
+    if depth > MAX_DEPTH {
+        return Err(Error::TooDeep(MAX_DEPTH));
+    }
+    if depth <= SHALLOW {
+        return f();
+    }
+    std::thread::scope(|s| {
+        let h = std::thread::Builder::new()
+            .stack_size(DEEP_STACK)
+            .spawn_scoped(s, f)
+            .map_err(|_| Error::TooDeep(SHALLOW))?;
+        h.join().unwrap_or_else(|p| std::panic::resume_unwind(p))
+    })
+}
 
 /// The functions an expression may call.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -127,8 +153,12 @@ impl Expr {
             .iter()
             .map(|(n, e)| (n.as_str(), (Arc::new(e.clone()), e.depth())))
             .collect();
-        let mut memo = HashMap::new();
-        let (e, d) = subst(self, &shared, &mut memo);
+        // the result is at most as deep as the tree plus the deepest definition
+        let bound = self.depth() + shared.values().map(|d| d.1).max().unwrap_or(0);
+        let (e, d) = on_stack_for(bound.min(MAX_DEPTH), || {
+            let mut memo = HashMap::new();
+            Ok(subst(self, &shared, &mut memo))
+        })?;
         if d > MAX_DEPTH {
             return Err(Error::TooDeep(MAX_DEPTH));
         }
@@ -143,11 +173,11 @@ impl Expr {
     /// The value, names looked up by `lookup`. Errors: an unknown name, division by zero,
     /// a function outside its domain (`log` of a non-positive number, `sqrt` or a
     /// fractional power of a negative one), a value that is not finite.
-    pub fn eval_with<R: Real>(&self, lookup: &dyn Fn(&str) -> Option<R>) -> Result<R, Error> {
-        if self.depth() > MAX_DEPTH {
-            return Err(Error::TooDeep(MAX_DEPTH));
-        }
-        let v = eval_node(self, lookup)?;
+    pub fn eval_with<R: Real>(
+        &self,
+        lookup: &(dyn Fn(&str) -> Option<R> + Sync),
+    ) -> Result<R, Error> {
+        let v = on_stack_for(self.depth(), || eval_node(self, lookup))?;
         if !v.is_finite() {
             return Err(Error::Domain(format!("{self} is not finite")));
         }
@@ -410,6 +440,23 @@ fn push(e: &mut Expr, flag: bool, o: Expr, sum: bool) {
 /// Parseable text, with parentheses wherever precedence needs them.
 impl fmt::Display for Expr {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let d = self.depth();
+        if d <= SHALLOW {
+            return write!(f, "{}", Text(self));
+        }
+        match on_stack_for(d, || Ok(Text(self).to_string())) {
+            Ok(s) => f.write_str(&s),
+            // only a tree built by hand gets here: the reader and substitution stop short
+            Err(_) => write!(f, "<expression nested more than {MAX_DEPTH} levels>"),
+        }
+    }
+}
+
+/// The recursive writer behind `Display`.
+struct Text<'a>(&'a Expr);
+
+impl fmt::Display for Text<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         fn atom(e: &Expr) -> bool {
             match e {
                 Expr::Num(r) => !r.is_negative() && r.is_integer(),
@@ -417,7 +464,7 @@ impl fmt::Display for Expr {
                 _ => false,
             }
         }
-        match self {
+        match self.0 {
             Expr::Num(r) => {
                 if r.is_negative() || !r.is_integer() {
                     write!(f, "({r})")
@@ -436,7 +483,7 @@ impl fmt::Display for Expr {
                         (_, false) => f.write_str(" + ")?,
                         (_, true) => f.write_str(" - ")?,
                     }
-                    write!(f, "{c}")?;
+                    write!(f, "{}", Text(c))?;
                 }
                 f.write_str(")")
             }
@@ -449,16 +496,16 @@ impl fmt::Display for Expr {
                         (_, false) => f.write_str("*")?,
                         (_, true) => f.write_str("/")?,
                     }
-                    write!(f, "{c}")?;
+                    write!(f, "{}", Text(c))?;
                 }
                 f.write_str(")")
             }
-            Expr::Neg(c) => write!(f, "(-{c})"),
+            Expr::Neg(c) => write!(f, "(-{})", Text(c)),
             Expr::Pow(c, r) => {
                 if atom(c) {
-                    write!(f, "{c}")?;
+                    write!(f, "{}", Text(c))?;
                 } else {
-                    write!(f, "({c})")?;
+                    write!(f, "({})", Text(c))?;
                 }
                 if r.is_integer() && !r.is_negative() {
                     write!(f, "^{r}")
@@ -466,7 +513,151 @@ impl fmt::Display for Expr {
                     write!(f, "^({r})")
                 }
             }
-            Expr::Call(func, c) => write!(f, "{}({c})", func.name()),
+            Expr::Call(func, c) => write!(f, "{}({})", func.name(), Text(c)),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::real::DD;
+
+    fn q(s: &str) -> Rat {
+        s.parse().unwrap()
+    }
+
+    #[test]
+    fn grammar_exponents_and_functions() {
+        let e = Expr::parse("a^(p)").unwrap_err().to_string();
+        assert!(e.contains("'p' in an exponent"), "{e}");
+        for (src, want) in [
+            ("x^(1/2)", "1/2"),
+            ("x^(-1/2)", "-1/2"),
+            ("x^0.5", "1/2"),
+            ("x^-2", "-2"),
+            ("x^-1.25e0", "-5/4"),
+            ("x^(2/4 + 1)", "3/2"),
+            ("x^3", "3"),
+        ] {
+            match Expr::parse(src).unwrap() {
+                Expr::Pow(b, r) => {
+                    assert_eq!(*b, Expr::Name("x".into()), "{src}");
+                    assert_eq!(r, q(want), "{src}");
+                }
+                other => panic!("{src}: {other:?}"),
+            }
+        }
+        // x^-1/2 is (x^-1)/2, as the grammar says
+        assert!(matches!(Expr::parse("x^-1/2").unwrap(), Expr::Product(_)));
+        assert!(Expr::parse("x^").is_err());
+        assert!(Expr::parse("x^--1").is_err());
+        assert!(Expr::parse("x^(1/0)").is_err());
+        assert!(Expr::parse("sqrt").unwrap_err().to_string().contains("without parentheses"));
+        assert!(Expr::parse("tan(x)").unwrap_err().to_string().contains("unknown function 'tan'"));
+        assert_eq!(Expr::parse("ln(x)"), Expr::parse("log(x)"));
+        assert_eq!(Expr::parse("pi").unwrap(), Expr::Pi);
+        // the polynomial reader still refuses what is not a polynomial
+        let v = crate::Vars::new(&["x"]).unwrap();
+        assert!(crate::parse::parse_mpoly(&v, "x^(1/2)").is_err());
+        assert_eq!(
+            crate::parse::parse_mpoly(&v, "x^(2)").unwrap(),
+            crate::parse::parse_mpoly(&v, "x*x").unwrap()
+        );
+    }
+
+    #[test]
+    fn names_substitution_and_display() {
+        let e = Expr::parse("-(1-mu)/sqrt((x+mu)^2+y^2) - mu/r2 + 2*pi").unwrap();
+        let names: Vec<String> = e.names().into_iter().collect();
+        assert_eq!(names, ["mu", "r2", "x", "y"]);
+        let defs: HashMap<String, Expr> =
+            [("r2".to_string(), Expr::parse("sqrt((x-1+mu)^2+y^2)").unwrap())].into();
+        let s = e.substitute(&defs).unwrap();
+        assert_eq!(s.names().into_iter().collect::<Vec<_>>(), ["mu", "x", "y"]);
+        // the text reads back to the same tree value
+        let back = Expr::parse(&s.to_string()).unwrap();
+        let env: HashMap<String, f64> =
+            [("mu".into(), 0.01), ("x".into(), 0.3), ("y".into(), 0.9)].into();
+        assert_eq!(back.eval(&env).unwrap(), s.eval(&env).unwrap());
+        // against the formula typed out in Rust
+        let (mu, x, y) = (0.01f64, 0.3f64, 0.9f64);
+        let want = -(1.0 - mu) / ((x + mu).powi(2) + y * y).sqrt()
+            - mu / ((x - 1.0 + mu).powi(2) + y * y).sqrt()
+            + 2.0 * std::f64::consts::PI;
+        assert!((s.eval(&env).unwrap() - want).abs() < 1e-15);
+        // substitution nests a chain of definitions no deeper than allowed
+        let mut chain = Expr::parse("x").unwrap();
+        let mut refused = false;
+        for _ in 0..MAX_DEPTH {
+            let d: HashMap<String, Expr> =
+                [("x".to_string(), Expr::parse("sin(x)").unwrap())].into();
+            match chain.substitute(&d) {
+                Ok(c) => chain = Expr::Call(Func::Sqrt, Arc::new(c)),
+                Err(Error::TooDeep(_)) => {
+                    refused = true;
+                    break;
+                }
+                Err(e) => panic!("{e}"),
+            }
+        }
+        assert!(refused);
+    }
+
+    #[test]
+    fn evaluation_in_both_precisions_and_its_errors() {
+        let env: HashMap<String, DD> = [("x".into(), DD::from_f64(2.0))].into();
+        let v = Expr::parse("exp(log(x)/2)*x^(-1/2) + sin(pi/6)^2 + cosh(0)")
+            .unwrap()
+            .eval(&env)
+            .unwrap();
+        // 1 + 1/4 + 1
+        assert!((v - DD::from_rat(&q("9/4"))).abs().to_f64() < 1e-31);
+        let f: HashMap<String, f64> = [("x".into(), -1.0)].into();
+        let err = |s: &str| Expr::parse(s).unwrap().eval(&f).unwrap_err();
+        assert!(matches!(err("log(x)"), Error::Domain(_)));
+        assert!(matches!(err("sqrt(x)"), Error::Domain(_)));
+        assert!(matches!(err("x^(1/3)"), Error::Domain(_)));
+        assert!(matches!(err("1/(x+1)"), Error::DivisionByZero(_)));
+        assert!(matches!(err("(x+1)^-2"), Error::DivisionByZero(_)));
+        assert!(matches!(err("y"), Error::UnknownVariable(..)));
+        assert!(matches!(err("exp(-1000*x)"), Error::Domain(_)));
+        assert_eq!(Expr::parse("x^-3").unwrap().eval(&f).unwrap(), -1.0);
+        assert_eq!(Expr::parse("0.1").unwrap().eval(&f).unwrap(), 0.1);
+    }
+}
+
+#[cfg(test)]
+mod deep {
+    use super::*;
+
+    /// The evaluators at the deepest tree they accept run on a test thread's stack (2 MB)
+    /// in a debug build.
+    #[test]
+    fn deepest_accepted_trees_do_not_overflow() {
+        let mut e = Expr::Name("x".into());
+        while e.depth() + 2 <= MAX_DEPTH {
+            e = Expr::Call(Func::Sin, Arc::new(Expr::Sum(vec![(false, Arc::new(e))])));
+        }
+        if e.depth() < MAX_DEPTH {
+            e = Expr::Neg(Arc::new(e));
+        }
+        assert_eq!(e.depth(), MAX_DEPTH);
+        let env: HashMap<String, f64> = [("x".into(), 0.5)].into();
+        assert!(e.eval(&env).is_ok());
+        let v = crate::Vars::new(&["x"]).unwrap();
+        assert!(crate::taylor::expand(&e, &v, &[0.5f64], None, 3).is_ok());
+        let d: HashMap<String, Expr> = [("x".to_string(), Expr::Pi)].into();
+        assert!(e.substitute(&d).is_ok());
+        let deeper = Expr::Neg(Arc::new(e.clone()));
+        assert!(matches!(deeper.eval(&env), Err(Error::TooDeep(_))));
+        assert!(matches!(
+            crate::taylor::expand(&deeper, &v, &[0.5f64], None, 3),
+            Err(Error::TooDeep(_))
+        ));
+        let d: HashMap<String, Expr> = [("x".to_string(), Expr::Neg(Arc::new(Expr::Pi)))].into();
+        assert!(matches!(deeper.substitute(&d), Err(Error::TooDeep(_))));
+        assert!(deeper.to_string().starts_with("<expression nested more than"));
+        assert!(e.to_string().starts_with("(-sin(("));
     }
 }

@@ -154,7 +154,7 @@ struct Ctx<'a, K: TaylorField> {
     n: usize,
     /// The series of each variable.
     var_series: Vec<Graded<K>>,
-    consts: &'a dyn Fn(&str) -> Option<K>,
+    consts: &'a (dyn Fn(&str) -> Option<K> + Sync),
     memo: HashMap<*const Expr, Graded<K>>,
 }
 
@@ -413,7 +413,7 @@ pub fn expand_with<K: TaylorField>(
     point: &[K],
     linear: Option<&[Vec<K>]>,
     degree: u32,
-    consts: &dyn Fn(&str) -> Option<K>,
+    consts: &(dyn Fn(&str) -> Option<K> + Sync),
 ) -> Result<MPoly<K>, Error> {
     let nv = vars.len();
     if point.len() != nv {
@@ -429,9 +429,6 @@ pub fn expand_with<K: TaylorField>(
     }
     if degree > vars.layout().max_exp() {
         return Err(Error::ExponentOverflow(vars.layout().max_exp()));
-    }
-    if expr.depth() > crate::expr::MAX_DEPTH {
-        return Err(Error::TooDeep(crate::expr::MAX_DEPTH));
     }
     let n = degree as usize;
     let var_series = (0..nv)
@@ -449,13 +446,15 @@ pub fn expand_with<K: TaylorField>(
             Graded { parts }
         })
         .collect();
-    let mut ctx = Ctx {
-        vars,
-        n,
-        var_series,
-        consts,
-        memo: HashMap::new(),
-    };
-    let g = ctx.node(expr)?;
+    let g = crate::expr::on_stack_for(expr.depth(), || {
+        let mut ctx = Ctx {
+            vars,
+            n,
+            var_series,
+            consts,
+            memo: HashMap::new(),
+        };
+        ctx.node(expr)
+    })?;
     Ok(g.parts.into_iter().fold(MPoly::zero(vars), |a, p| a + p))
 }
