@@ -27,8 +27,8 @@ pub mod hamiltonian;
 pub mod input;
 pub mod integrator;
 
-pub use kamnf_poly::{Real, DD};
 pub use error::Error;
+pub use kamnf_poly::{Real, DD};
 pub use working::Working;
 pub mod nf_period;
 pub mod paper;

@@ -20,8 +20,8 @@
 //! original coordinates.
 
 use crate::error::Error;
-use crate::working::Working;
 use crate::hamiltonian::Model;
+use crate::working::Working;
 use kamnf_poly::{MPoly, Param, Rat};
 
 /// `H_{2k}` evaluated at a parameter point: `parts[k]` = terms (e1, e2, c) of `c w1^e1 w2^e2`.

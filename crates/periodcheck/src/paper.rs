@@ -2,9 +2,9 @@
 //! comparison are in `kamnf-paper` (`kamnf_paper::period_table`): this crate computes, it
 //! quotes nothing.
 
-use kamnf_poly::DD;
 use crate::nf_period::NfNumeric;
 use crate::table::{compute, Config, Table};
+use kamnf_poly::DD;
 
 /// The paper's table recomputed in double-double (normal form through H8 from
 /// `kamnf_birkhoff::symbolic`).

@@ -15,9 +15,9 @@
 //! eq. (HamToBeNormaled) (see [`Coords`]); this is what reproduces Table nf-ok-table.
 
 use crate::error::Error;
-use crate::working::Working;
 use crate::hamiltonian::{Model, State};
 use crate::integrator::{Event, IntegError, Solver};
+use crate::working::Working;
 
 /// Which coordinates the initial data `(eps q0, eps p0)` are given in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -6,10 +6,10 @@
 //! `r = ln|d_{j+1}/d_j| / ln(eps_{j+1}/eps_j)`, which is the same number when eps doubles.
 
 use crate::error::Error;
-use crate::working::Working;
 use crate::hamiltonian::Model;
 use crate::nf_period::NfNumeric;
 use crate::reduced::{initial_state, reduced_period, Coords};
+use crate::working::Working;
 
 /// What to tabulate.
 #[derive(Clone, Debug)]

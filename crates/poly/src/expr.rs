@@ -203,9 +203,15 @@ fn depth_of(e: &Expr, memo: &mut HashMap<*const Expr, usize>) -> usize {
 }
 
 type SubstMemo = HashMap<*const Expr, (Arc<Expr>, usize)>;
+/// The substitution of one child: the new node and its depth.
+type SubstChild<'a> = dyn FnMut(&Arc<Expr>, &mut SubstMemo) -> (Arc<Expr>, usize) + 'a;
 
 /// The substituted node and its depth.
-fn subst(e: &Expr, defs: &HashMap<&str, (Arc<Expr>, usize)>, memo: &mut SubstMemo) -> (Arc<Expr>, usize) {
+fn subst(
+    e: &Expr,
+    defs: &HashMap<&str, (Arc<Expr>, usize)>,
+    memo: &mut SubstMemo,
+) -> (Arc<Expr>, usize) {
     let mut child = |c: &Arc<Expr>, memo: &mut SubstMemo| -> (Arc<Expr>, usize) {
         if let Expr::Name(n) = &**c {
             if let Some((d, depth)) = defs.get(n.as_str()) {
@@ -220,7 +226,7 @@ fn subst(e: &Expr, defs: &HashMap<&str, (Arc<Expr>, usize)>, memo: &mut SubstMem
         memo.insert(k, v.clone());
         v
     };
-    let list = |t: &[(bool, Arc<Expr>)], memo: &mut SubstMemo, child: &mut dyn FnMut(&Arc<Expr>, &mut SubstMemo) -> (Arc<Expr>, usize)| {
+    let list = |t: &[(bool, Arc<Expr>)], memo: &mut SubstMemo, child: &mut SubstChild<'_>| {
         let mut depth = 0;
         let v = t
             .iter()
@@ -270,7 +276,9 @@ fn eval_node<R: Real>(e: &Expr, lookup: &dyn Fn(&str) -> Option<R>) -> Result<R,
     Ok(match e {
         Expr::Num(r) => R::from_rat(r),
         Expr::Pi => R::pi(),
-        Expr::Name(n) => lookup(n).ok_or_else(|| Error::UnknownVariable(n.clone(), "no value given".into()))?,
+        Expr::Name(n) => {
+            lookup(n).ok_or_else(|| Error::UnknownVariable(n.clone(), "no value given".into()))?
+        }
         Expr::Sum(t) => {
             let mut s = R::zero();
             for (neg, c) in t {
@@ -307,10 +315,16 @@ fn eval_node<R: Real>(e: &Expr, lookup: &dyn Fn(&str) -> Option<R>) -> Result<R,
             let x = eval_node(c, lookup)?;
             match f {
                 Func::Sqrt if x < R::zero() => {
-                    return Err(Error::Domain(format!("sqrt({}) of a negative number", shown(x))))
+                    return Err(Error::Domain(format!(
+                        "sqrt({}) of a negative number",
+                        shown(x)
+                    )))
                 }
-                Func::Log if !(x > R::zero()) => {
-                    return Err(Error::Domain(format!("log({}): the argument must be positive", shown(x))))
+                Func::Log if x.partial_cmp(&R::zero()) != Some(std::cmp::Ordering::Greater) => {
+                    return Err(Error::Domain(format!(
+                        "log({}): the argument must be positive",
+                        shown(x)
+                    )))
                 }
                 Func::Sqrt => x.sqrt(),
                 Func::Exp => x.exp(),
@@ -327,14 +341,23 @@ fn eval_node<R: Real>(e: &Expr, lookup: &dyn Fn(&str) -> Option<R>) -> Result<R,
 /// `b^r` with the domain checks of [`Expr::Pow`].
 fn power<R: Real>(b: R, r: &Rat, base: &dyn Fn() -> String) -> Result<R, Error> {
     if r.is_integer() {
-        let n = r.numer().as_i64().filter(|n| n.unsigned_abs() <= u32::MAX as u64);
+        let n = r
+            .numer()
+            .as_i64()
+            .filter(|n| n.unsigned_abs() <= u32::MAX as u64);
         let Some(n) = n else {
-            return Err(Error::Domain(format!("({})^{r}: exponent too large", base())));
+            return Err(Error::Domain(format!(
+                "({})^{r}: exponent too large",
+                base()
+            )));
         };
         let p = b.powi(n.unsigned_abs() as u32);
         if n < 0 {
             if b == R::zero() {
-                return Err(Error::DivisionByZero(format!("({})^{r} with base 0", base())));
+                return Err(Error::DivisionByZero(format!(
+                    "({})^{r} with base 0",
+                    base()
+                )));
             }
             return Ok(R::one() / p);
         }
@@ -360,7 +383,9 @@ impl Target for Expr {
             return Ok(Expr::Pi);
         }
         if Func::from_name(n).is_some() {
-            return Err(Error::Parse(format!("function '{n}' without parentheses: write {n}(...)")));
+            return Err(Error::Parse(format!(
+                "function '{n}' without parentheses: write {n}(...)"
+            )));
         }
         Ok(Expr::Name(n.into()))
     }
@@ -553,8 +578,14 @@ mod tests {
         assert!(Expr::parse("x^").is_err());
         assert!(Expr::parse("x^--1").is_err());
         assert!(Expr::parse("x^(1/0)").is_err());
-        assert!(Expr::parse("sqrt").unwrap_err().to_string().contains("without parentheses"));
-        assert!(Expr::parse("tan(x)").unwrap_err().to_string().contains("unknown function 'tan'"));
+        assert!(Expr::parse("sqrt")
+            .unwrap_err()
+            .to_string()
+            .contains("without parentheses"));
+        assert!(Expr::parse("tan(x)")
+            .unwrap_err()
+            .to_string()
+            .contains("unknown function 'tan'"));
         assert_eq!(Expr::parse("ln(x)"), Expr::parse("log(x)"));
         assert_eq!(Expr::parse("pi").unwrap(), Expr::Pi);
         // the polynomial reader still refuses what is not a polynomial
@@ -571,8 +602,11 @@ mod tests {
         let e = Expr::parse("-(1-mu)/sqrt((x+mu)^2+y^2) - mu/r2 + 2*pi").unwrap();
         let names: Vec<String> = e.names().into_iter().collect();
         assert_eq!(names, ["mu", "r2", "x", "y"]);
-        let defs: HashMap<String, Expr> =
-            [("r2".to_string(), Expr::parse("sqrt((x-1+mu)^2+y^2)").unwrap())].into();
+        let defs: HashMap<String, Expr> = [(
+            "r2".to_string(),
+            Expr::parse("sqrt((x-1+mu)^2+y^2)").unwrap(),
+        )]
+        .into();
         let s = e.substitute(&defs).unwrap();
         assert_eq!(s.names().into_iter().collect::<Vec<_>>(), ["mu", "x", "y"]);
         // the text reads back to the same tree value
@@ -657,7 +691,9 @@ mod deep {
         ));
         let d: HashMap<String, Expr> = [("x".to_string(), Expr::Neg(Arc::new(Expr::Pi)))].into();
         assert!(matches!(deeper.substitute(&d), Err(Error::TooDeep(_))));
-        assert!(deeper.to_string().starts_with("<expression nested more than"));
+        assert!(deeper
+            .to_string()
+            .starts_with("<expression nested more than"));
         assert!(e.to_string().starts_with("(-sin(("));
     }
 }

@@ -30,8 +30,8 @@ pub mod rat;
 pub mod real;
 pub mod ring;
 pub mod series;
-pub mod taylor;
 pub mod sturm;
+pub mod taylor;
 pub mod upoly;
 
 pub use cdpoly::{CdGauss, CdPoly};

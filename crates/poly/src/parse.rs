@@ -329,8 +329,7 @@ impl<'a, T: Target> Parser<'a, T> {
     fn number_literal(&mut self) -> Result<(&'a str, Rat), Error> {
         let start = self.i;
         let digit = |s: &[u8], k: usize| s.get(k).is_some_and(u8::is_ascii_digit);
-        while self.i < self.s.len() && (self.s[self.i].is_ascii_digit() || self.s[self.i] == b'.')
-        {
+        while self.i < self.s.len() && (self.s[self.i].is_ascii_digit() || self.s[self.i] == b'.') {
             self.i += 1;
         }
         if matches!(self.s.get(self.i), Some(b'e' | b'E')) {

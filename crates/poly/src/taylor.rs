@@ -205,10 +205,15 @@ impl<K: TaylorField> Ctx<'_, K> {
         a.parts[0].constant_term()
     }
     /// `a / b` by `w_k = (a_k - sum_{j>=1} b_j w_(k-j)) / b_0`.
-    fn div(&self, a: &Graded<K>, b: &Graded<K>, what: &dyn Fn() -> String) -> Result<Graded<K>, Error> {
-        let inv = Self::c0(b)
-            .inv()
-            .ok_or_else(|| Error::DivisionByZero(format!("{} is 0 at the expansion point", what())))?;
+    fn div(
+        &self,
+        a: &Graded<K>,
+        b: &Graded<K>,
+        what: &dyn Fn() -> String,
+    ) -> Result<Graded<K>, Error> {
+        let inv = Self::c0(b).inv().ok_or_else(|| {
+            Error::DivisionByZero(format!("{} is 0 at the expansion point", what()))
+        })?;
         let mut w = self.zero();
         for k in 0..=self.n {
             let s = &a.parts[k] - &self.conv(b, &w, k, &|_| K::one());
@@ -224,7 +229,12 @@ impl<K: TaylorField> Ctx<'_, K> {
         let a1 = Ring::add(a, &Rat::one());
         for k in 1..=self.n {
             let inv = f0.mul(&Self::k(k as i64)).inv().unwrap_or_else(K::zero);
-            let c = |j: usize| K::from_rat(&Ring::sub(&Ring::mul(&a1, &Rat::from(j as i64)), &Rat::from(k as i64)));
+            let c = |j: usize| {
+                K::from_rat(&Ring::sub(
+                    &Ring::mul(&a1, &Rat::from(j as i64)),
+                    &Rat::from(k as i64),
+                ))
+            };
             w.parts[k] = self.conv(f, &w, k, &c).scale(&inv);
         }
         w
@@ -309,7 +319,9 @@ impl<K: TaylorField> Ctx<'_, K> {
                 .ok_or_else(|| Error::Domain(format!("({})^{r}: exponent too large", base())))?;
             let p = self.int_pow(f, n.unsigned_abs() as u32);
             return if n < 0 {
-                self.div(&self.constant(K::one()), &p, &|| format!("({})^{}", base(), -n))
+                self.div(&self.constant(K::one()), &p, &|| {
+                    format!("({})^{}", base(), -n)
+                })
             } else {
                 Ok(p)
             };
@@ -327,7 +339,12 @@ impl<K: TaylorField> Ctx<'_, K> {
         Ok(self.power(f, r, w0))
     }
 
-    fn call(&self, func: Func, f: &Graded<K>, arg: &dyn Fn() -> String) -> Result<Graded<K>, Error> {
+    fn call(
+        &self,
+        func: Func,
+        f: &Graded<K>,
+        arg: &dyn Fn() -> String,
+    ) -> Result<Graded<K>, Error> {
         let f0 = Self::c0(f);
         let name = func.name();
         let not_rational = || Error::NotRational(format!("{name}({f0})"));
@@ -378,7 +395,9 @@ impl<K: TaylorField> Ctx<'_, K> {
                 for k in 1..=n {
                     let inv = Self::k(k as i64).inv().unwrap_or_else(K::zero);
                     let sk = self.conv(f, &c, k, &|j| Self::k(j as i64)).scale(&inv);
-                    let ck = self.conv(f, &s, k, &|j| Self::k(sign * j as i64)).scale(&inv);
+                    let ck = self
+                        .conv(f, &s, k, &|j| Self::k(sign * j as i64))
+                        .scale(&inv);
                     s.parts[k] = sk;
                     c.parts[k] = ck;
                 }

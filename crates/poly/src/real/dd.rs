@@ -75,10 +75,14 @@ impl DD {
 }
 
 /// ln 2 in three doubles (Cody & Waite splitting): `k * LN2[0]` is exact by `two_prod`.
-const LN2: [f64; 3] = [6.931471805599453e-1, 2.3190468138462996e-17, 5.707708438416212e-34];
+const LN2: [f64; 3] = [
+    std::f64::consts::LN_2,
+    2.3190468138462996e-17,
+    5.707708438416212e-34,
+];
 /// pi/2 in three doubles.
 const PI_2: [f64; 3] = [
-    1.5707963267948966,
+    std::f64::consts::FRAC_PI_2,
     6.123233995736766e-17,
     -1.4973849048591698e-33,
 ];
@@ -89,7 +93,7 @@ const PI_2: [f64; 3] = [
 fn reduce(x: DD, k: f64, c: &[f64; 3]) -> DD {
     let mut r = x;
     for &ci in c {
-        r = r - DD::from_prod(k, ci);
+        r -= DD::from_prod(k, ci);
     }
     r
 }
@@ -135,8 +139,12 @@ fn dd_exp(x: DD) -> DD {
 /// its odd series (`|t| <= 0.172`), plus `k ln 2`. No cancellation near `x = 1`, where `t`
 /// is computed from `m - 1` exactly.
 fn dd_ln(x: DD) -> DD {
-    if !(x.hi > 0.0) {
-        return DD::from_f64(if x.hi == 0.0 { f64::NEG_INFINITY } else { f64::NAN });
+    if x.hi.is_nan() || x.hi <= 0.0 {
+        return DD::from_f64(if x.hi == 0.0 {
+            f64::NEG_INFINITY
+        } else {
+            f64::NAN
+        });
     }
     if x.hi.is_infinite() {
         return x;
@@ -202,7 +210,7 @@ fn dd_powr(x: DD, r: &Rat) -> DD {
     if x.hi == 0.0 && x.lo == 0.0 {
         return DD::from_f64(if r.is_negative() { f64::INFINITY } else { 0.0 });
     }
-    if !(x.hi > 0.0) {
+    if x.hi.is_nan() || x.hi <= 0.0 {
         return DD::from_f64(f64::NAN);
     }
     const SMALL: u64 = 1 << 16;
@@ -555,7 +563,9 @@ mod tests {
         };
         let (ip, fp) = body.split_once('.').unwrap_or((body, ""));
         let digits: Rat = format!("{ip}{fp}").parse().unwrap();
-        let v = digits.div(&Rat::from(10).powi(fp.len() as i64).unwrap()).unwrap();
+        let v = digits
+            .div(&Rat::from(10).powi(fp.len() as i64).unwrap())
+            .unwrap();
         if neg {
             v.neg()
         } else {
@@ -568,21 +578,91 @@ mod tests {
         let r = |s: &str| DD::from_rat(&s.parse::<Rat>().unwrap());
         let one = DD::from_f64(1.0);
         let cases: Vec<(&str, DD, &str, f64)> = vec![
-            ("exp(1)", one.exp(), "2.718281828459045235360287471352662497757", 2.0),
-            ("exp(-20)", r("-20").exp(), "0.000000002061153622438557827965940380155820976376", 4.0),
-            ("ln(2)", DD::from_f64(2.0).ln(), "0.6931471805599453094172321214581765680755", 2.0),
-            ("ln(10)", DD::from_f64(10.0).ln(), "2.302585092994045684017991454684364207601", 2.0),
+            (
+                "exp(1)",
+                one.exp(),
+                "2.718281828459045235360287471352662497757",
+                2.0,
+            ),
+            (
+                "exp(-20)",
+                r("-20").exp(),
+                "0.000000002061153622438557827965940380155820976376",
+                4.0,
+            ),
+            (
+                "ln(2)",
+                DD::from_f64(2.0).ln(),
+                "0.6931471805599453094172321214581765680755",
+                2.0,
+            ),
+            (
+                "ln(10)",
+                DD::from_f64(10.0).ln(),
+                "2.302585092994045684017991454684364207601",
+                2.0,
+            ),
             // 1 + 2^-24 is exact: near 1 only the argument's own rounding limits ln
-            ("ln(1+2^-24)", r("16777217/16777216").ln(), "0.0000000596046429990338561858253177370804993037725711", 4.0),
-            ("sin(1)", one.sin(), "0.8414709848078965066525023216302989996226", 2.0),
-            ("cos(1)", one.cos(), "0.5403023058681397174009366074429766037323", 2.0),
-            ("sin(10)", DD::from_f64(10.0).sin(), "-0.5440211108893698134047476618513772816836", 4.0),
-            ("cos(-7/2)", r("-7/2").cos(), "-0.93645668729079633769865762667176046302", 4.0),
-            ("sinh(1/2)", r("1/2").sinh(), "0.5210953054937473616224256264114915591059", 2.0),
-            ("sinh(-2)", r("-2").sinh(), "-3.626860407847018767668213982801261704886", 4.0),
-            ("cosh(3)", r("3").cosh(), "10.06766199577776584195393603511588983681", 4.0),
-            ("2^(1/3)", DD::from_f64(2.0).powr(&"1/3".parse().unwrap()), "1.25992104989487316476721060727822835057", 2.0),
-            ("7^(-5/2)", DD::from_f64(7.0).powr(&"-5/2".parse().unwrap()), "0.007713560673657698514581970127228164506444", 4.0),
+            (
+                "ln(1+2^-24)",
+                r("16777217/16777216").ln(),
+                "0.0000000596046429990338561858253177370804993037725711",
+                4.0,
+            ),
+            (
+                "sin(1)",
+                one.sin(),
+                "0.8414709848078965066525023216302989996226",
+                2.0,
+            ),
+            (
+                "cos(1)",
+                one.cos(),
+                "0.5403023058681397174009366074429766037323",
+                2.0,
+            ),
+            (
+                "sin(10)",
+                DD::from_f64(10.0).sin(),
+                "-0.5440211108893698134047476618513772816836",
+                4.0,
+            ),
+            (
+                "cos(-7/2)",
+                r("-7/2").cos(),
+                "-0.93645668729079633769865762667176046302",
+                4.0,
+            ),
+            (
+                "sinh(1/2)",
+                r("1/2").sinh(),
+                "0.5210953054937473616224256264114915591059",
+                2.0,
+            ),
+            (
+                "sinh(-2)",
+                r("-2").sinh(),
+                "-3.626860407847018767668213982801261704886",
+                4.0,
+            ),
+            (
+                "cosh(3)",
+                r("3").cosh(),
+                "10.06766199577776584195393603511588983681",
+                4.0,
+            ),
+            (
+                "2^(1/3)",
+                DD::from_f64(2.0).powr(&"1/3".parse().unwrap()),
+                "1.25992104989487316476721060727822835057",
+                2.0,
+            ),
+            (
+                "7^(-5/2)",
+                DD::from_f64(7.0).powr(&"-5/2".parse().unwrap()),
+                "0.007713560673657698514581970127228164506444",
+                4.0,
+            ),
         ];
         for (what, got, want, ulps) in cases {
             let e = rel_err(got, &reference(want));
@@ -604,21 +684,42 @@ mod tests {
         // exp and ln are inverse; exp(a) exp(b) = exp(a + b); ln of a rational power
         for x in ["3/7", "5", "1/1000", "123456/7"] {
             let v = r(x);
-            assert!(rel_err(v.ln().exp(), &x.parse().unwrap()) < 8.0, "exp(ln({x}))");
+            assert!(
+                rel_err(v.ln().exp(), &x.parse().unwrap()) < 8.0,
+                "exp(ln({x}))"
+            );
         }
         let (a, b) = (r("3/10"), r("-17/9"));
         assert!(rel_err(a.exp() * b.exp(), &exact_dd((a + b).exp())) < 4.0);
-        assert!(rel_err(DD::from_f64(1024.0).ln() / DD::from_f64(2.0).ln(), &Rat::from(10)) < 2.0);
+        assert!(
+            rel_err(
+                DD::from_f64(1024.0).ln() / DD::from_f64(2.0).ln(),
+                &Rat::from(10)
+            ) < 2.0
+        );
         // cosh^2 - sinh^2 = 1 at arguments on both sides of the series cut
         for x in ["1/3", "-9/10", "5/4", "4"] {
             let v = r(x);
             let d = v.cosh() * v.cosh() - v.sinh() * v.sinh();
             let scale = v.cosh().to_f64().powi(2);
-            assert!((d - one).abs().to_f64() < 8.0 * scale * 2f64.powi(-104), "{x}");
+            assert!(
+                (d - one).abs().to_f64() < 8.0 * scale * 2f64.powi(-104),
+                "{x}"
+            );
         }
         // rational powers of perfect powers are exact rationals
-        assert!(rel_err(DD::from_f64(8.0).powr(&"2/3".parse().unwrap()), &Rat::from(4)) < 1.0);
-        assert!(rel_err(r("16/81").powr(&"-3/4".parse().unwrap()), &"27/8".parse().unwrap()) < 2.0);
+        assert!(
+            rel_err(
+                DD::from_f64(8.0).powr(&"2/3".parse().unwrap()),
+                &Rat::from(4)
+            ) < 1.0
+        );
+        assert!(
+            rel_err(
+                r("16/81").powr(&"-3/4".parse().unwrap()),
+                &"27/8".parse().unwrap()
+            ) < 2.0
+        );
         assert!(rel_err(r("2").powr(&Rat::from(-3)), &"1/8".parse().unwrap()) < 1.0);
         // from_rat is the nearest double-double: hi the nearest double, lo the nearest to
         // the rest

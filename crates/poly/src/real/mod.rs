@@ -430,7 +430,10 @@ mod tests {
         // 3 * 2^-1076 = 0.75 * 2^-1074 rounds up to the least subnormal
         let three_quarters = Ring::mul(&Rat::from(3), &Rat::from(2).powi(-1076).unwrap());
         assert_eq!(f64::from_rat(&three_quarters), 5e-324);
-        assert_eq!(f64::from_rat(&Rat::from(2).powi(1100).unwrap()), f64::INFINITY);
+        assert_eq!(
+            f64::from_rat(&Rat::from(2).powi(1100).unwrap()),
+            f64::INFINITY
+        );
         for x in [0.1, -2.5e-300, 1.7976931348623157e308, 4.9e-324, 3.0e-310] {
             assert_eq!(f64::from_rat(&exact_rat(x)), x);
         }
