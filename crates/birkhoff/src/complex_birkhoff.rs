@@ -29,7 +29,8 @@
 //! Nothing here knows about invariants or the SO(2) symmetry.
 
 use crate::normal_form::{Generators, NormalForm};
-use kamnf_poly::{Error, Field, Gauss, MPoly, Rat, Ring, Show, ToF64, Vars, C64};
+use kamnf_poly::{Error, Field, Gauss, MPoly, Rat, Real, Ring, Show, ToF64, Vars, C64, DD};
+use num_complex::Complex;
 use std::sync::Arc;
 
 /// A field containing `i`, with its real subfield.
@@ -107,6 +108,37 @@ impl ComplexField for C64 {
     }
     fn abs_f64(&self) -> f64 {
         self.norm()
+    }
+}
+
+impl ComplexField for Complex<DD> {
+    type Real = DD;
+    fn i() -> Self {
+        Complex::new(<DD as Ring>::zero(), <DD as Ring>::one())
+    }
+    // the f64 tolerances of `C64`, scaled to double-double's unit roundoff
+    fn is_real(&self) -> bool {
+        let u = <DD as Real>::UNIT_ROUNDOFF;
+        self.im.to_f64().abs() <= 1e7 * u * self.re.to_f64().abs().max(1.0)
+    }
+    fn negligible(&self, reference: &[Self]) -> bool {
+        let u = <DD as Real>::UNIT_ROUNDOFF;
+        self.abs_f64() <= 1e4 * u * reference.iter().map(|c| c.abs_f64()).fold(0.0, f64::max)
+    }
+    fn from_real(r: &DD) -> Self {
+        Complex::new(*r, <DD as Ring>::zero())
+    }
+    fn re(&self) -> DD {
+        self.re
+    }
+    fn im(&self) -> DD {
+        self.im
+    }
+    fn unit_roundoff() -> f64 {
+        <DD as Real>::UNIT_ROUNDOFF
+    }
+    fn abs_f64(&self) -> f64 {
+        self.re.to_f64().hypot(self.im.to_f64())
     }
 }
 

@@ -29,6 +29,7 @@ pub mod lie_certificate;
 pub mod linear_normal_form;
 pub mod normal_form;
 pub mod problem;
+pub mod solve;
 pub mod user_hamiltonian;
 
 pub use normal_form::NormalForm;

@@ -21,7 +21,7 @@
 //! - **float** ([`linear_normal_form`], [`linear_normal_form_in`]): eigenvalues from the real
 //!   Schur form (nalgebra, f64), each eigenplane from the SVD null space of `A^2 + w^2 I`,
 //!   then a Newton refinement of every eigenpair and a symplectic Gram-Schmidt, both generic
-//!   over the working type [`LnfReal`] (f64 now, double-double later), and residuals with an
+//!   over the working type [`Real`] (f64 now, double-double later), and residuals with an
 //!   a posteriori bound on the frequencies ([`LinearNormalForm::frequency_error`]);
 //! - **exact** ([`linear_normal_form_exact`]): over Q when the characteristic polynomial is
 //!   `prod_j (lambda^2 + w_j^2)` with rational `w_j`; `T` is rational and each pair is
@@ -34,62 +34,9 @@
 
 #![allow(clippy::needless_range_loop)] // (i, j) index matrices throughout
 
+use kamnf_poly::Real;
 use kamnf_poly::{Field, Int, Rat, Ring, UPoly};
 use std::fmt::Debug;
-
-/// What the float route needs from a real type: field operations, `sqrt`, `abs`,
-/// conversions and the unit roundoff. Implemented for `f64` here; maps one to one onto
-/// `kamnf_poly::Real` (`epsilon()` is `Real::UNIT_ROUNDOFF`) once that trait lands, so the
-/// same refinement runs in double-double.
-pub trait LnfReal:
-    Copy
-    + Debug
-    + PartialOrd
-    + Send
-    + Sync
-    + std::ops::Add<Output = Self>
-    + std::ops::Sub<Output = Self>
-    + std::ops::Mul<Output = Self>
-    + std::ops::Div<Output = Self>
-    + std::ops::Neg<Output = Self>
-    + 'static
-{
-    fn from_f64(x: f64) -> Self;
-    fn to_f64(self) -> f64;
-    /// Exact for every `i64` the working type can hold.
-    fn from_i64(n: i64) -> Self;
-    fn sqrt(self) -> Self;
-    fn abs(self) -> Self;
-    /// The unit roundoff (half the distance from 1 to the next number).
-    fn epsilon() -> f64;
-    fn zero() -> Self {
-        Self::from_f64(0.0)
-    }
-    fn one() -> Self {
-        Self::from_f64(1.0)
-    }
-}
-
-impl LnfReal for f64 {
-    fn from_f64(x: f64) -> Self {
-        x
-    }
-    fn to_f64(self) -> f64 {
-        self
-    }
-    fn from_i64(n: i64) -> Self {
-        n as f64
-    }
-    fn sqrt(self) -> Self {
-        f64::sqrt(self)
-    }
-    fn abs(self) -> Self {
-        f64::abs(self)
-    }
-    fn epsilon() -> f64 {
-        f64::EPSILON / 2.0
-    }
-}
 
 /// Relative tolerance of the f64 spectral decisions: an eigenvalue with `|lambda|` below
 /// `SPECTRAL_TOLERANCE * |A|_F` is zero, one with `|Re lambda|` above it is off the imaginary
@@ -164,11 +111,11 @@ pub struct LinearNormalForm<R> {
     pub problem_order: bool,
 }
 
-impl<R: LnfReal> LinearNormalForm<R> {
+impl<R: Real> LinearNormalForm<R> {
     /// Correct decimal digits of each `omega_j`, `-log10(frequency_error / |omega_j|)`,
     /// capped at the working precision.
     pub fn digits(&self) -> Vec<f64> {
-        let cap = -R::epsilon().log10();
+        let cap = -R::UNIT_ROUNDOFF.log10();
         self.omega
             .iter()
             .map(|w| {
@@ -260,7 +207,7 @@ pub fn linear_normal_form(s: &[Vec<f64>]) -> Result<LinearNormalForm<f64>, Error
 ///
 /// `S` is symmetrised after a check that its asymmetry is rounding noise
 /// (`|S_ij - S_ji| <= 8 eps max|S|`).
-pub fn linear_normal_form_in<R: LnfReal>(s: &[Vec<R>]) -> Result<LinearNormalForm<R>, Error> {
+pub fn linear_normal_form_in<R: Real>(s: &[Vec<R>]) -> Result<LinearNormalForm<R>, Error> {
     let n = check_shape(s.len(), |i| s[i].len())?;
     let m = 2 * n;
     let mut smax = 0.0f64;
@@ -273,7 +220,7 @@ pub fn linear_normal_form_in<R: LnfReal>(s: &[Vec<R>]) -> Result<LinearNormalFor
             smax = smax.max(v.abs());
         }
     }
-    let tol = 8.0 * R::epsilon() * smax;
+    let tol = 8.0 * R::UNIT_ROUNDOFF * smax;
     let half = R::from_f64(0.5);
     let mut sym = s.to_vec();
     for i in 0..m {
@@ -320,7 +267,7 @@ pub fn linear_normal_form_in<R: LnfReal>(s: &[Vec<R>]) -> Result<LinearNormalFor
 /// Each 2x2 block `[[a, c], [c, b]]` on its own: `w = sqrt(ab - c^2)`, `omega = sign(a) w`,
 /// `q = lambda Q - (c / (a lambda)) P`, `p = P / lambda` with `lambda^2 = w / |a|` (a shear,
 /// completing the square in `q`, then a scaling; `det = 1`).
-fn decoupled_pairs<R: LnfReal>(s: &[Vec<R>], n: usize) -> Result<(Vec<Vec<R>>, Vec<R>), Error> {
+fn decoupled_pairs<R: Real>(s: &[Vec<R>], n: usize) -> Result<(Vec<Vec<R>>, Vec<R>), Error> {
     let m = 2 * n;
     let mut t = vec![vec![R::zero(); m]; m];
     let mut omega = Vec::with_capacity(n);
@@ -332,7 +279,7 @@ fn decoupled_pairs<R: LnfReal>(s: &[Vec<R>], n: usize) -> Result<(Vec<Vec<R>>, V
         );
         let det = a * b - c * c;
         let scale = (a * b).abs().to_f64() + (c * c).to_f64();
-        if det.abs().to_f64() <= 8.0 * R::epsilon() * scale {
+        if det.abs().to_f64() <= 8.0 * R::UNIT_ROUNDOFF * scale {
             return Err(Error::ZeroEigenvalue);
         }
         if det < R::zero() {
@@ -380,7 +327,7 @@ fn fmt_eig(z: &nalgebra::Complex<f64>) -> String {
 /// Eigenvalues from the real Schur form, the elliptic/zero/repeated decisions, and for each
 /// `w` (decreasing) an eigenvector of `i w` from the null space of `A^2 + w^2 I`:
 /// `u` its smallest right singular vector, `v = A u / w`, `x = u - i v`.
-fn seed_f64<R: LnfReal>(s: &[Vec<R>]) -> Result<Vec<Seed>, Error> {
+fn seed_f64<R: Real>(s: &[Vec<R>]) -> Result<Vec<Seed>, Error> {
     use nalgebra::DMatrix;
     let m = s.len();
     let n = m / 2;
@@ -482,7 +429,7 @@ struct Cx<R> {
     im: R,
 }
 
-impl<R: LnfReal> Cx<R> {
+impl<R: Real> Cx<R> {
     fn new(re: R, im: R) -> Self {
         Cx { re, im }
     }
@@ -518,7 +465,7 @@ impl<R: LnfReal> Cx<R> {
 }
 
 /// Solves `B d = r` by Gaussian elimination with partial pivoting; `None` if singular.
-fn solve_cx<R: LnfReal>(mut b: Vec<Vec<Cx<R>>>, mut r: Vec<Cx<R>>) -> Option<Vec<Cx<R>>> {
+fn solve_cx<R: Real>(mut b: Vec<Vec<Cx<R>>>, mut r: Vec<Cx<R>>) -> Option<Vec<Cx<R>>> {
     let m = r.len();
     for col in 0..m {
         let p = (col..m).max_by(|&x, &y| b[x][col].l1().total_cmp(&b[y][col].l1()))?;
@@ -557,7 +504,7 @@ fn solve_cx<R: LnfReal>(mut b: Vec<Vec<Cx<R>>>, mut r: Vec<Cx<R>>) -> Option<Vec
 /// `A - lambda I` replaced by `-x` (Wilkinson, *The Algebraic Eigenvalue Problem*, ch. 9;
 /// Dongarra, Moler & Wilkinson, SIAM J. Numer. Anal. 20 (1983) 23-45). Quadratic
 /// convergence: one or two steps from an f64 seed reach double-double accuracy.
-fn newton_eigenpair<R: LnfReal>(a: &[Vec<R>], seed: &Seed) -> Result<(R, Vec<Cx<R>>), Error> {
+fn newton_eigenpair<R: Real>(a: &[Vec<R>], seed: &Seed) -> Result<(R, Vec<Cx<R>>), Error> {
     let m = a.len();
     let k = (0..m)
         .max_by(|&x, &y| {
@@ -575,7 +522,7 @@ fn newton_eigenpair<R: LnfReal>(a: &[Vec<R>], seed: &Seed) -> Result<(R, Vec<Cx<
         .flatten()
         .map(|v| v.abs().to_f64())
         .fold(0.0, f64::max);
-    let eps = R::epsilon();
+    let eps = R::UNIT_ROUNDOFF;
     let mut last = f64::INFINITY;
     for _ in 0..20 {
         let xmax = x.iter().map(|v| v.l1()).fold(0.0, f64::max);
@@ -633,7 +580,7 @@ fn newton_eigenpair<R: LnfReal>(a: &[Vec<R>], seed: &Seed) -> Result<(R, Vec<Cx<
     )))
 }
 
-fn sympl<R: LnfReal>(x: &[R], y: &[R]) -> R {
+fn sympl<R: Real>(x: &[R], y: &[R]) -> R {
     // x^T J y = sum_i x_{2i} y_{2i+1} - x_{2i+1} y_{2i}
     let mut acc = R::zero();
     for i in (0..x.len()).step_by(2) {
@@ -646,7 +593,7 @@ fn sympl<R: LnfReal>(x: &[R], y: &[R]) -> R {
 /// pair `(t_Q, t_P)` from `a^T J b` (module docs), then a symplectic Gram-Schmidt across
 /// pairs (`x -= omega(x, P_i) Q_i - omega(x, Q_i) P_i` for earlier pairs `i`, then
 /// `omega(Q_j, P_j) = 1` by scaling). Returns `T` (row-major) and the signed frequencies.
-fn refine<R: LnfReal>(s: &[Vec<R>], seeds: &[Seed]) -> Result<(Vec<Vec<R>>, Vec<R>), Error> {
+fn refine<R: Real>(s: &[Vec<R>], seeds: &[Seed]) -> Result<(Vec<Vec<R>>, Vec<R>), Error> {
     let m = s.len();
     let a = j_times(s, |v: &R| -*v);
     let mut cols: Vec<(Vec<R>, Vec<R>)> = Vec::new();
@@ -695,7 +642,7 @@ fn refine<R: LnfReal>(s: &[Vec<R>], seeds: &[Seed]) -> Result<(Vec<Vec<R>>, Vec<
     Ok((t, omega))
 }
 
-fn transpose_times<R: LnfReal>(t: &[Vec<R>], mt: &[Vec<R>]) -> Vec<Vec<R>> {
+fn transpose_times<R: Real>(t: &[Vec<R>], mt: &[Vec<R>]) -> Vec<Vec<R>> {
     // T^t (M T), with mt = M T
     let m = t.len();
     (0..m)
@@ -707,7 +654,7 @@ fn transpose_times<R: LnfReal>(t: &[Vec<R>], mt: &[Vec<R>]) -> Vec<Vec<R>> {
         .collect()
 }
 
-fn mat_mul<R: LnfReal>(a: &[Vec<R>], b: &[Vec<R>]) -> Vec<Vec<R>> {
+fn mat_mul<R: Real>(a: &[Vec<R>], b: &[Vec<R>]) -> Vec<Vec<R>> {
     let m = a.len();
     (0..m)
         .map(|i| {
@@ -719,7 +666,7 @@ fn mat_mul<R: LnfReal>(a: &[Vec<R>], b: &[Vec<R>]) -> Vec<Vec<R>> {
 }
 
 /// `max |T^t J T - J|` and `max |T^t S T - D|`, in the working type.
-pub fn residuals<R: LnfReal>(s: &[Vec<R>], t: &[Vec<R>], omega: &[R]) -> Residuals<R> {
+pub fn residuals<R: Real>(s: &[Vec<R>], t: &[Vec<R>], omega: &[R]) -> Residuals<R> {
     let m = t.len();
     let jt = j_times(t, |v: &R| -*v);
     let g = transpose_times(t, &jt);
@@ -764,7 +711,7 @@ pub fn residuals<R: LnfReal>(s: &[Vec<R>], t: &[Vec<R>], omega: &[R]) -> Residua
 /// them; the 2-norms are bounded by `2n` times the max-entry residuals, and a term
 /// `(2n)^2 (2n + 2) eps max|T|^2 (max|S| + 1)` covers the rounding in evaluating them. When
 /// the disks are disjoint each holds exactly one eigenvalue. Infinite if `e_s >= 1/2`.
-pub fn frequency_bound<R: LnfReal>(
+pub fn frequency_bound<R: Real>(
     s: &[Vec<R>],
     t: &[Vec<R>],
     omega: &[R],
@@ -782,7 +729,7 @@ pub fn frequency_bound<R: LnfReal>(
         .map(|v| v.abs().to_f64())
         .fold(0.0, f64::max);
     let wmax = omega.iter().map(|v| v.abs().to_f64()).fold(0.0, f64::max);
-    let round = m * m * (m + 2.0) * R::epsilon() * tmax * tmax * (smax + 1.0);
+    let round = m * m * (m + 2.0) * R::UNIT_ROUNDOFF * tmax * tmax * (smax + 1.0);
     let es = m * res.symplectic.to_f64() + round;
     let ed = m * res.diagonal.to_f64() + round;
     if es >= 0.5 {

@@ -1,0 +1,500 @@
+//! From a [`Problem`] to its Birkhoff normal form: the whole pipeline for a researcher's own
+//! system.
+//!
+//! 1. the parameters and the equilibrium are evaluated (exactly, or in the working precision);
+//! 2. the Hamiltonian is Taylor-expanded at the equilibrium ([`kamnf_poly::taylor`]): its
+//!    gradient must vanish, its Hessian gives the linear normal form
+//!    ([`crate::linear_normal_form`]), computed, not required;
+//! 3. the Hamiltonian is expanded again in the normal coordinates `Z` (`x = x0 + T Z`) through
+//!    degree 2N and normalised by the complex Birkhoff engine ([`crate::complex_birkhoff`]);
+//! 4. a second route checks the result: exactly, the Lie-transform certificate
+//!    ([`crate::lie_certificate`]); in floating point, the same computation in another
+//!    precision or another normalising basis, whose agreement gives the digits stated.
+//!
+//! Exact (over Q) wherever the data allow: rational parameters and equilibrium, functions
+//! whose values there are rational, rational frequencies. Otherwise floating point: f64, or
+//! double-double (DD, about 32 digits).
+
+use crate::complex_birkhoff::{normalize_real, ComplexField, ComplexNormalForm, ResonantTerm};
+use crate::lie_certificate::{certify_n, residual, Certificate, Residual};
+use crate::linear_normal_form::{
+    linear_normal_form_exact, linear_normal_form_in, LinearNormalFormError,
+};
+use crate::normal_form::NormalForm;
+use crate::problem::Problem;
+use kamnf_poly::expr::Expr;
+use kamnf_poly::taylor::{expand_with, TaylorField};
+use kamnf_poly::{Field, Gauss, MPoly, Rat, Real, Ring, ToF64, Vars, DD};
+use num_complex::Complex;
+use std::collections::HashMap;
+use std::fmt;
+use std::sync::Arc;
+
+/// The arithmetic of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Precision {
+    /// Rational arithmetic: every result exact.
+    Exact,
+    /// IEEE double.
+    F64,
+    /// Double-double.
+    DD,
+}
+
+impl Precision {
+    pub fn name(self) -> &'static str {
+        match self {
+            Precision::Exact => "exact",
+            Precision::F64 => "f64",
+            Precision::DD => "dd",
+        }
+    }
+}
+
+/// Why a problem has no normal form here: one line.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SolveError {
+    /// The input is wrong (an expression, a value, a non-equilibrium, a non-elliptic point, an
+    /// exact run on inexact data).
+    Input(String),
+    /// A resonant term blocks the normal form (the resonance, where, and what is possible).
+    Resonance(String),
+    /// The engine failed a check of its own (a bug: exit 1).
+    Engine(String),
+}
+
+impl fmt::Display for SolveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SolveError::Input(m) | SolveError::Resonance(m) | SolveError::Engine(m) => {
+                f.write_str(m)
+            }
+        }
+    }
+}
+
+impl std::error::Error for SolveError {}
+
+fn input(e: impl fmt::Display) -> SolveError {
+    SolveError::Input(e.to_string())
+}
+
+/// A value that may be exact or floating, for output.
+pub trait Number: Ring + ToF64 + fmt::Display {}
+impl Number for Rat {}
+impl Number for f64 {}
+impl Number for DD {}
+
+/// What a run computed, in the field `K` of the run.
+#[derive(Clone, Debug)]
+pub struct Solution<K> {
+    pub precision: Precision,
+    /// The order asked for (through H_2N).
+    pub requested_order: u32,
+    /// The normal form through `nf.order` (less than requested if a resonance blocked it).
+    pub nf: NormalForm<K>,
+    /// The Krein signs of the linear normal form.
+    pub krein: Vec<i8>,
+    /// The pairs of the problem kept in their order (the quadratic part was already diagonal),
+    /// so action `I_j` belongs to the problem's j-th pair.
+    pub problem_order: bool,
+    /// `c_j`: the exact linear normal form is symplectic up to `c_j` on pair j (1 in floating
+    /// point, where exact square roots are not needed).
+    pub multipliers: Vec<K>,
+    /// The linear normal form's residuals (symplecticity, diagonal form): zero when exact.
+    pub linear_residuals: (f64, f64),
+    /// The largest component of the gradient at the equilibrium (zero when exact).
+    pub gradient: f64,
+    /// The resonant term that stopped the normalisation, if any.
+    pub blocked: Option<ResonantTerm>,
+    /// The smallest divisor `|k . omega|` used, its `k` and degree.
+    pub smallest_divisor: Option<(f64, Vec<i64>, u32)>,
+    /// Correct significant digits of every coefficient (from the second route); `None` exact.
+    pub digits: Option<f64>,
+    /// What the second route was, in words.
+    pub check: String,
+}
+
+/// The names of the normal coordinates Q1, P1, ..., Qn, Pn.
+fn z_vars(n: usize) -> Result<Arc<Vars>, SolveError> {
+    let names: Vec<String> = (1..=n)
+        .flat_map(|j| [format!("Q{j}"), format!("P{j}")])
+        .collect();
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    Vars::new(&refs).map_err(input)
+}
+
+/// A polynomial whose variables, named as the problem's, stand for the normal coordinates
+/// (the Taylor expansion with `x = x0 + T Z` keeps the names of `x`), renamed Q1, P1, ...
+fn in_normal_coordinates<K: Ring>(p: &MPoly<K>, zv: &Arc<Vars>) -> MPoly<K> {
+    MPoly::from_terms(zv, p.terms().map(|(e, c)| (e, c.clone()))).expect("as many variables")
+}
+
+/// The problem's numbers in the field K: parameters (in name order, each from the ones before)
+/// and the equilibrium.
+struct Numbers<K> {
+    params: HashMap<String, K>,
+    point: Vec<K>,
+}
+
+fn value<K: TaylorField + Send + Sync>(
+    e: &Expr,
+    consts: &HashMap<String, K>,
+) -> Result<K, kamnf_poly::Error> {
+    let none = Vars::new::<&str>(&[])?;
+    let p = expand_with(e, &none, &[], None, 0, &|n| consts.get(n).cloned())?;
+    Ok(p.coeff(&[]))
+}
+
+fn numbers<K: TaylorField + Send + Sync>(p: &Problem) -> Result<Numbers<K>, SolveError> {
+    let mut params = HashMap::new();
+    for (name, src) in &p.parameters {
+        let e = Expr::parse(src).map_err(|e| input(format!("parameter {name} = {src:?}: {e}")))?;
+        let v = value::<K>(&e, &params).map_err(|e| input(format!("parameter {name}: {e}")))?;
+        params.insert(name.clone(), v);
+    }
+    let vars = p.variables();
+    let mut point = Vec::new();
+    for (v, src) in vars.iter().zip(&p.equilibrium) {
+        let e = Expr::parse(src).map_err(|e| input(format!("equilibrium {v} = {src:?}: {e}")))?;
+        point.push(value::<K>(&e, &params).map_err(|e| input(format!("equilibrium {v}: {e}")))?);
+    }
+    Ok(Numbers { params, point })
+}
+
+/// The Hamiltonian's expression, checked to name only the problem's variables and parameters.
+fn hamiltonian_expr(p: &Problem) -> Result<Expr, SolveError> {
+    p.check_expression_names().map_err(input)?;
+    Expr::parse(&p.hamiltonian).map_err(|e| input(format!("the Hamiltonian: {e}")))
+}
+
+/// The gradient and the Hessian of H at the equilibrium (in the problem's variable order).
+fn second_order<K: TaylorField + Send + Sync>(
+    h: &Expr,
+    vars: &Arc<Vars>,
+    num: &Numbers<K>,
+) -> Result<(Vec<K>, Vec<Vec<K>>), SolveError> {
+    let t = expand_with(h, vars, &num.point, None, 2, &|n| {
+        num.params.get(n).cloned()
+    })
+    .map_err(|e| input(format!("the Hamiltonian at the equilibrium: {e}")))?;
+    let m = vars.len();
+    let unit = |i: usize, k: u32| {
+        let mut e = vec![0u32; m];
+        e[i] += k;
+        e
+    };
+    let grad = (0..m).map(|i| t.coeff(&unit(i, 1))).collect();
+    let two = K::from_rat(&Rat::from(2));
+    let hess = (0..m)
+        .map(|i| {
+            (0..m)
+                .map(|j| {
+                    if i == j {
+                        t.coeff(&unit(i, 2)).mul(&two)
+                    } else {
+                        let mut e = vec![0u32; m];
+                        e[i] = 1;
+                        e[j] = 1;
+                        t.coeff(&e)
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    Ok((grad, hess))
+}
+
+fn not_equilibrium<K: fmt::Display>(vars: &[String], grad: &[K], i: usize) -> SolveError {
+    SolveError::Input(format!(
+        "not an equilibrium: dH/d{} = {} at the given point (the gradient must vanish)",
+        vars[i], grad[i]
+    ))
+}
+
+/// The order asked for must be one the engine's packed monomials hold.
+pub const MAX_ORDER: u32 = 12;
+
+fn check_order(order: u32) -> Result<(), SolveError> {
+    if !(1..=MAX_ORDER).contains(&order) {
+        return Err(SolveError::Input(format!(
+            "--order {order} is out of range 1..={MAX_ORDER} (the normal form through H2N)"
+        )));
+    }
+    Ok(())
+}
+
+fn blocked_note(b: &Option<ResonantTerm>) -> Option<ResonantTerm> {
+    b.clone()
+}
+
+/// The exact route: `Err(None)` when the data are not all rational (the caller then runs in
+/// floating point, or refuses if exact was asked for).
+pub fn exact(p: &Problem, order: u32) -> Result<Solution<Rat>, Option<SolveError>> {
+    check_order(order).map_err(Some)?;
+    let h = hamiltonian_expr(p).map_err(Some)?;
+    let n = p.degrees_of_freedom();
+    let names = p.variables();
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    let vars = Vars::new(&refs).map_err(|e| Some(input(e)))?;
+    let num = match numbers::<Rat>(p) {
+        Ok(x) => x,
+        Err(SolveError::Input(m)) if m.contains("not rational") => return Err(None),
+        Err(e) => return Err(Some(e)),
+    };
+    let (grad, hess) = match second_order(&h, &vars, &num) {
+        Ok(x) => x,
+        Err(SolveError::Input(m)) if m.contains("not rational") => return Err(None),
+        Err(e) => return Err(Some(e)),
+    };
+    if let Some(i) = grad.iter().position(|g| !g.is_zero()) {
+        return Err(Some(not_equilibrium(&names, &grad, i)));
+    }
+    let lnf = match linear_normal_form_exact(&hess) {
+        Ok(l) => l,
+        Err(LinearNormalFormError::NotExact(_)) => return Err(None),
+        Err(e) => return Err(Some(input(e))),
+    };
+    let zv = z_vars(n).map_err(Some)?;
+    let hz = expand_with(&h, &vars, &num.point, Some(&lnf.t), 2 * order, &|k| {
+        num.params.get(k).cloned()
+    })
+    .map_err(|e| {
+        if e.to_string().contains("not rational") {
+            None
+        } else {
+            Some(input(e))
+        }
+    })?;
+    let hz = in_normal_coordinates(&hz, &zv);
+    let hz = &hz - &MPoly::constant(&zv, hz.coeff(&vec![0; 2 * n]));
+    // the engine's c_j is the bracket {Q_j, P_j}, the inverse of the linear normal form's
+    let mults: Vec<Rat> = lnf
+        .multipliers
+        .iter()
+        .map(|c| c.inv().expect("c_j > 0"))
+        .collect();
+    let cnf: ComplexNormalForm<Gauss> =
+        normalize_real(&hz, &lnf.omega, &mults, 2 * order).map_err(|e| Some(engine(e)))?;
+    let nf = cnf.to_normal_form().map_err(|e| Some(engine(e)))?;
+    let cert: Certificate = certify_n(&hz, &mults, nf.complex_generators(), &nf.h, 2 * nf.order)
+        .map_err(|r| Some(SolveError::Engine(format!("the certificate failed: {r}"))))?;
+    Ok(Solution {
+        precision: Precision::Exact,
+        requested_order: order,
+        krein: lnf.krein.clone(),
+        problem_order: lnf.problem_order,
+        multipliers: lnf.multipliers.clone(),
+        linear_residuals: (0.0, 0.0),
+        gradient: 0.0,
+        blocked: blocked_note(&cnf.blocked),
+        smallest_divisor: cnf
+            .smallest_divisor
+            .as_ref()
+            .map(|s| (s.abs, s.k.clone(), s.degree)),
+        digits: None,
+        check: format!(
+            "exp(ad G{})...exp(ad G3) H, recomputed by an independent Lie transform in (Q, P) over Q, equals the normal form through degree {} ({} coefficients compared)",
+            2 * nf.order,
+            2 * nf.order,
+            cert.compared_terms
+        ),
+        nf,
+    })
+}
+
+fn engine(e: impl fmt::Display) -> SolveError {
+    SolveError::Engine(format!("the engine: {e}"))
+}
+
+/// One floating run in the real type R, with the pairs of the linear normal form rotated by
+/// the angles `phase` (a different but equivalent basis, for the second route).
+fn float_run<R, C>(
+    p: &Problem,
+    order: u32,
+    phase: &[Rat],
+) -> Result<(Solution<R>, Residual), SolveError>
+where
+    R: Real + TaylorField + Ring + ToF64 + Send + Sync,
+    C: ComplexField<Real = R>,
+{
+    check_order(order)?;
+    let h = hamiltonian_expr(p)?;
+    let n = p.degrees_of_freedom();
+    let names = p.variables();
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    let vars = Vars::new(&refs).map_err(input)?;
+    let num = numbers::<R>(p)?;
+    let (grad, hess) = second_order(&h, &vars, &num)?;
+    let scale = hess
+        .iter()
+        .flatten()
+        .map(|x| Real::to_f64(Real::abs(*x)))
+        .fold(1.0f64, f64::max);
+    let gmax = grad
+        .iter()
+        .map(|g| Real::to_f64(Real::abs(*g)))
+        .fold(0.0f64, f64::max);
+    // the gradient of an equilibrium given to working precision is rounding noise
+    let tol = 1e3 * <R as Real>::UNIT_ROUNDOFF * scale;
+    if let Some(i) = grad.iter().position(|g| Real::to_f64(Real::abs(*g)) > tol) {
+        return Err(not_equilibrium(&names, &grad, i));
+    }
+    let lnf = linear_normal_form_in::<R>(&hess).map_err(input)?;
+    let mut t = lnf.t.clone();
+    for (j, t_j) in phase.iter().enumerate().take(n) {
+        // rotate pair j by the angle 2 atan(t): (Q, P) -> (c Q - s P, s Q + c P) with the
+        // rational point (c, s) = ((1 - t^2), 2t)/(1 + t^2) of the circle, so that the
+        // rotation is symplectic to the working precision
+        let one = Rat::from(1);
+        let den = one.add(&t_j.mul(t_j));
+        let c = <R as Real>::from_rat(&one.sub(&t_j.mul(t_j)).div(&den).expect("1 + t^2 > 0"));
+        let s = <R as Real>::from_rat(&Rat::from(2).mul(t_j).div(&den).expect("1 + t^2 > 0"));
+        for row in t.iter_mut() {
+            let (q, pp) = (row[2 * j], row[2 * j + 1]);
+            row[2 * j] = c * q + s * pp;
+            row[2 * j + 1] = c * pp - s * q;
+        }
+    }
+    let zv = z_vars(n)?;
+    let hz = expand_with(&h, &vars, &num.point, Some(&t), 2 * order, &|k| {
+        num.params.get(k).cloned()
+    })
+    .map_err(|e| input(format!("the Hamiltonian in normal coordinates: {e}")))?;
+    let hz = in_normal_coordinates(&hz, &zv);
+    // the quadratic part in Z is diagonal up to the linear normal form's residual: keep the
+    // exact diagonal form the engine requires, and report the residual
+    let hz = diagonal_quadratic(&hz, &lnf.omega);
+    let cnf: ComplexNormalForm<C> =
+        normalize_real(&hz, &lnf.omega, &[], 2 * order).map_err(engine)?;
+    let nf = cnf.to_real().map_err(engine)?;
+    let res = residual::<C>(&hz, &[], &cnf.generators, &nf.h, 2 * nf.order)
+        .map_err(|r| SolveError::Engine(format!("the certificate failed: {r}")))?;
+    let sol = Solution {
+        precision: if <R as Real>::NAME == "dd" {
+            Precision::DD
+        } else {
+            Precision::F64
+        },
+        requested_order: order,
+        nf,
+        krein: lnf.krein.clone(),
+        problem_order: lnf.problem_order,
+        multipliers: vec![<R as Ring>::one(); n],
+        linear_residuals: (
+            Real::to_f64(lnf.residuals.symplectic),
+            Real::to_f64(lnf.residuals.diagonal),
+        ),
+        gradient: gmax,
+        blocked: cnf.blocked.clone(),
+        smallest_divisor: cnf
+            .smallest_divisor
+            .as_ref()
+            .map(|s| (s.abs, s.k.clone(), s.degree)),
+        digits: None,
+        check: String::new(),
+    };
+    Ok((sol, res))
+}
+
+/// `hz` with its constant and linear parts (the value at the equilibrium, and the gradient,
+/// zero to rounding) dropped and its quadratic part replaced by
+/// `sum_j omega_j (Q_j^2 + P_j^2)/2` (diagonal to the linear normal form's residual).
+fn diagonal_quadratic<R: Ring + From2>(hz: &MPoly<R>, omega: &[R]) -> MPoly<R> {
+    let v = hz.vars().clone();
+    let m = v.len();
+    let mut terms: Vec<(Vec<u32>, R)> = hz
+        .terms()
+        .filter(|(e, _)| e.iter().sum::<u32>() > 2)
+        .map(|(e, c)| (e, c.clone()))
+        .collect();
+    let half = R::half();
+    for (j, w) in omega.iter().enumerate() {
+        for k in [2 * j, 2 * j + 1] {
+            let mut e = vec![0u32; m];
+            e[k] = 2;
+            terms.push((e, w.mul(&half)));
+        }
+    }
+    MPoly::from_terms(&v, terms).expect("the same variables")
+}
+
+/// `1/2` in a ring of characteristic 0.
+pub trait From2: Ring {
+    fn half() -> Self;
+}
+impl<R: Real + Ring> From2 for R {
+    fn half() -> Self {
+        <R as Real>::from_f64(0.5)
+    }
+}
+
+/// The largest difference between two normal forms' coefficients (and frequencies), relative
+/// to the largest coefficient of each part, as correct significant digits; the differences
+/// are taken in the working type (in f64 they would vanish below 1e-16).
+fn agreement<K: Ring + ToF64>(a: &NormalForm<K>, b: &NormalForm<K>) -> f64 {
+    let rel = |d: &K, scale: f64| d.to_f64().abs() / scale.max(f64::MIN_POSITIVE);
+    let mut worst = 0.0f64;
+    for (x, y) in a.omega.iter().zip(&b.omega) {
+        worst = worst.max(rel(&x.sub(y), y.to_f64().abs()));
+    }
+    for (pa, pb) in a.h.iter().zip(&b.h) {
+        let scale = pb
+            .terms()
+            .map(|(_, c)| c.to_f64().abs())
+            .fold(0.0f64, f64::max);
+        let diff = pa - pb;
+        for (_, c) in diff.terms() {
+            worst = worst.max(rel(c, scale));
+        }
+    }
+    if a.h.len() != b.h.len() {
+        return 0.0;
+    }
+    if worst == 0.0 {
+        f64::INFINITY
+    } else {
+        -worst.log10()
+    }
+}
+
+/// The floating route in f64, its digits from the same computation in double-double.
+pub fn float_f64(p: &Problem, order: u32) -> Result<Solution<f64>, SolveError> {
+    let (mut a, _) = float_run::<f64, Complex<f64>>(p, order, &[])?;
+    let (b, _) = float_run::<DD, Complex<DD>>(p, order, &[])?;
+    let a_dd =
+        a.nf.try_map(|c| Ok(<DD as Real>::from_f64(*c)))
+            .map_err(engine)?;
+    let d = agreement(&a_dd, &b.nf).min(<f64 as Real>::DIGITS as f64);
+    a.digits = Some(d);
+    a.check = format!(
+        "the same computation in double-double agrees to {d:.1} significant digits (of the largest coefficient of each part)"
+    );
+    Ok(a)
+}
+
+/// The floating route in double-double, its digits from a second double-double run in a
+/// rotated normalising basis (each pair turned by a different angle: the normal form is the
+/// same in exact arithmetic, the rounding errors are not).
+pub fn float_dd(p: &Problem, order: u32) -> Result<Solution<DD>, SolveError> {
+    let (mut a, _) = float_run::<DD, Complex<DD>>(p, order, &[])?;
+    let phase: Vec<Rat> = (0..p.degrees_of_freedom())
+        .map(|j| Rat::new((j as i64 + 2).into(), (2 * j as i64 + 7).into()).expect("j + 7 > 0"))
+        .collect();
+    let (b, _) = float_run::<DD, Complex<DD>>(p, order, &phase)?;
+    let d = agreement(&a.nf, &b.nf).min(<DD as Real>::DIGITS as f64);
+    a.digits = Some(d);
+    a.check = format!(
+        "a second double-double run in a rotated normalising basis agrees to {d:.1} significant digits (of the largest coefficient of each part)"
+    );
+    Ok(a)
+}
+
+#[doc(hidden)]
+pub fn float_run_pub<R, C>(p: &Problem, order: u32) -> Result<Solution<R>, SolveError>
+where
+    R: Real + TaylorField + Ring + ToF64 + Send + Sync,
+    C: ComplexField<Real = R>,
+{
+    Ok(float_run::<R, C>(p, order, &[])?.0)
+}
