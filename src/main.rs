@@ -1,10 +1,11 @@
 //! `kamnf`: re-derive and machine-check the KAM stability proof of Patrick, Roberts & Wulff.
 //!
 //! Every subcommand computes what it prints. Errors are one line on stderr with exit code 2;
-//! a check that fails exits with code 1.
+//! a check that fails, or output that cannot be written, exits with code 1.
 
 mod commands;
 mod output;
+mod progress;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -16,9 +17,13 @@ use std::process::ExitCode;
     about = "Exact normal forms, twist determinants and KAM stability certificates",
     after_help = "Examples:\n  kamnf                      (the report: every step re-derived and checked)\n  kamnf normal-form --order 4\n  kamnf normal-form --at f1=3,f2=1,mu=1/2 --format json\n  kamnf errata\n  kamnf birkhoff --hamiltonian \"(q1^2+p1^2)/2 - 5/3*(q2^2+p2^2)/2 + q1*q2^2\"  (your own Hamiltonian)"
 )]
+#[command(args_conflicts_with_subcommands = true)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// The report's format (`kamnf --format json` is `kamnf report --format json`)
+    #[arg(long, value_enum)]
+    format: Option<output::Format>,
 }
 
 #[derive(Subcommand)]
@@ -55,16 +60,41 @@ fn main() -> ExitCode {
         Err(e) => {
             use clap::error::ErrorKind;
             if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
-                print!("{e}");
-                return ExitCode::SUCCESS;
+                return match output::emit(&e.to_string()) {
+                    Ok(()) => ExitCode::SUCCESS,
+                    Err(e) => {
+                        eprintln!("kamnf: cannot write the output: {e}");
+                        ExitCode::from(1)
+                    }
+                };
             }
             let msg = e.to_string();
-            let first = msg
-                .lines()
+            let mut lines = msg.lines().map(str::trim).filter(|l| !l.is_empty());
+            let mut first = lines
                 .next()
                 .unwrap_or("invalid arguments")
-                .trim_start_matches("error: ");
-            eprintln!("kamnf: {first} (see kamnf --help)");
+                .trim_start_matches("error: ")
+                .to_string();
+            // "required arguments were not provided:" and "invalid value": the names and
+            // the possible values follow on lines of their own
+            let rest: Vec<&str> = lines.collect();
+            if first.ends_with(':') {
+                let names: Vec<&str> = rest
+                    .iter()
+                    .copied()
+                    .take_while(|l| l.starts_with('-') || l.starts_with('<'))
+                    .collect();
+                first = format!("{} {}", first.trim_end_matches(':'), names.join(", "));
+            }
+            if let Some(p) = rest.iter().find(|l| l.starts_with("[possible values:")) {
+                first = format!("{first} {p}");
+            }
+            // clap's "did you mean" tip, kept on the one line
+            let tip = rest
+                .iter()
+                .find_map(|l| l.strip_prefix("tip: "))
+                .map_or(String::new(), |t| format!("; {t}"));
+            eprintln!("kamnf: {first}{tip} (see kamnf --help)");
             return ExitCode::from(2);
         }
     };
@@ -78,13 +108,16 @@ fn main() -> ExitCode {
         Some(Command::Simulate(a)) => commands::simulate::run(&a),
         Some(Command::Birkhoff(a)) => commands::birkhoff::run(&a),
         Some(Command::Report(a)) => commands::report::run(&a),
-        None => commands::report::run(&commands::report::Args::default()),
+        None => commands::report::run(&commands::report::Args {
+            format: cli.format.unwrap_or_default(),
+            ..commands::report::Args::default()
+        }),
     };
     match result {
         Ok(out) => {
             if let Err(e) = output::emit(&out.text) {
                 eprintln!("kamnf: cannot write the output: {e}");
-                return ExitCode::from(2);
+                return ExitCode::from(1);
             }
             if out.ok {
                 ExitCode::SUCCESS
@@ -94,7 +127,8 @@ fn main() -> ExitCode {
         }
         Err(msg) => {
             eprintln!("kamnf: {msg}");
-            ExitCode::from(2)
+            // a file that could not be written is a failure, not bad input
+            ExitCode::from(if output::write_failed() { 1 } else { 2 })
         }
     }
 }

@@ -11,6 +11,15 @@ pub enum Format {
     Json,
 }
 
+/// `--format` of the commands that have no LaTeX form (stability, simulate): `--help` offers
+/// only what works.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum DataFormat {
+    #[default]
+    Text,
+    Json,
+}
+
 /// Writes `text` to stdout. A reader that has gone away (`kamnf ... | head`) is not an
 /// error: `print!` would panic there.
 pub fn emit(text: &str) -> std::io::Result<()> {
@@ -19,6 +28,90 @@ pub fn emit(text: &str) -> std::io::Result<()> {
     match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
         r => r,
+    }
+}
+
+/// Set when a file could not be written, so that `main` exits with 1 (a failed write, like a
+/// failed check) rather than 2 (bad input), though commands carry errors as messages.
+static WRITE_FAILED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Whether [`write_file`] failed in this process.
+pub fn write_failed() -> bool {
+    WRITE_FAILED.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same folder that is renamed over
+/// `path` once complete: a full disk or a killed process never leaves half a file. A failure
+/// is one line naming the file.
+pub fn write_file(path: &std::path::Path, bytes: &[u8]) -> Result<(), String> {
+    use std::io::Write;
+    let fail = |e: &dyn std::fmt::Display| {
+        WRITE_FAILED.store(true, std::sync::atomic::Ordering::Relaxed);
+        format!("cannot write {}: {e}", path.display())
+    };
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => std::path::Path::new("."),
+    };
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".kamnf-")
+        .tempfile_in(dir)
+        .map_err(|e| fail(&e))?;
+    tmp.write_all(bytes)
+        .and_then(|()| tmp.flush())
+        .and_then(|()| tmp.as_file().sync_all())
+        .map_err(|e| fail(&e))?;
+    tmp.persist(path).map_err(|e| fail(&e.error))?;
+    Ok(())
+}
+
+/// Writes a figure as SVG or PNG, by the extension of `path`, through [`write_file`].
+pub fn save_figure(f: &kamnf_plot::Figure, path: &std::path::Path) -> Result<(), String> {
+    let bytes = match kamnf_plot::ImageFormat::of(path)? {
+        kamnf_plot::ImageFormat::Svg => f.svg().into_bytes(),
+        kamnf_plot::ImageFormat::Png => f.png(),
+    };
+    write_file(path, &bytes)
+}
+
+/// Writes `dir/stem.svg` and `dir/stem.png` (creating `dir`); the paths written.
+pub fn save_figure_both(
+    f: &kamnf_plot::Figure,
+    dir: &std::path::Path,
+    stem: &str,
+) -> Result<Vec<String>, String> {
+    std::fs::create_dir_all(dir).map_err(|e| {
+        WRITE_FAILED.store(true, std::sync::atomic::Ordering::Relaxed);
+        format!("cannot create {}: {e}", dir.display())
+    })?;
+    let mut out = Vec::new();
+    for ext in ["svg", "png"] {
+        let p = dir.join(format!("{stem}.{ext}"));
+        save_figure(f, &p)?;
+        out.push(p.display().to_string());
+    }
+    Ok(out)
+}
+
+/// A float for people: `{x}` where that is short, scientific notation (`1e308`, `1.5e-300`)
+/// for the very large and very small, so that no message or table prints 300 digits.
+pub fn num(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || !a.is_finite() || (1e-5..1e15).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// `{x:.prec$}` where that is short, `{x:.prec$e}` for the very large and very small: the
+/// fixed-point columns of stability and simulate, unchanged for values near 1.
+pub fn fixed(x: f64, prec: usize) -> String {
+    let a = x.abs();
+    if a == 0.0 || !a.is_finite() || (1e-4..1e12).contains(&a) {
+        format!("{x:.prec$}")
+    } else {
+        format!("{x:.prec$e}")
     }
 }
 

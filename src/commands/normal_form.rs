@@ -2,13 +2,19 @@
 
 use super::style::collected;
 use crate::output::{json, latex_document, Format};
+use crate::progress::Progress;
 use crate::Outcome;
-use kamnf_birkhoff::invariant_route::consolidate::symbolic_fast;
+use kamnf_birkhoff::invariant_route::consolidate::{even_hamiltonian, symbolic_fast, to_param};
+use kamnf_birkhoff::invariant_route::reversible;
+use kamnf_birkhoff::invariant_route::route::w_vars;
+use kamnf_birkhoff::normal_form::Generators;
 use kamnf_birkhoff::invariant_route::route::{normal_form, paper_omegas, CONVENTION, MAX_ORDER};
 use kamnf_birkhoff::invariant_route::scalar::Params;
 use kamnf_birkhoff::NormalForm;
 use kamnf_poly::mpoly::latex_name;
-use kamnf_poly::{MPoly, Param, Rat, Ring, Show, Style};
+use kamnf_poly::{CdPoly, MPoly, Param, Rat, Ring, Show, Style};
+use std::io::IsTerminal;
+use std::sync::atomic::{AtomicU32, Ordering};
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 
@@ -72,9 +78,57 @@ pub fn parse_point(s: &str) -> Result<[Rat; 3], String> {
     }
     let [a, b, c] = vals;
     match (a, b, c) {
-        (Some(a), Some(b), Some(c)) => Ok([a, b, c]),
+        (Some(a), Some(b), Some(c)) => {
+            // the same domain as kamnf periods (eq. (HamToBeNormaled) assumes it)
+            if !(b > Rat::zero() && a > b) {
+                return Err(format!(
+                    "--at: need f1 > f2 > 0 (the assumption under eq. (HamToBeNormaled)); got f1 = {a}, f2 = {b}"
+                ));
+            }
+            Ok([a, b, c])
+        }
         _ => Err("--at needs all of f1, f2 and mu, e.g. --at f1=3,f2=1,mu=1/2".into()),
     }
+}
+
+/// The symbolic normal form through H_{2N}, with a bar over the orders on stderr when it is a
+/// terminal (`kamnf normal-form --order 24` runs for minutes); otherwise [`symbolic_fast`]
+/// itself.
+pub fn symbolic_with_progress(n: u32, what: &str) -> Result<NormalForm<Param>, String> {
+    if !std::io::stderr().is_terminal() || !(2..=MAX_ORDER).contains(&n) {
+        return symbolic_fast(n).map_err(|e| e.to_string());
+    }
+    let bar = Progress::orders(what, 2, n);
+    symbolic_counting(n, |k| bar.at_order(2, k))
+}
+
+/// [`symbolic_fast`] step for step (kamnf-birkhoff's consolidated route, the same calls), with
+/// `on_order(k)` as order k = 2..=N starts: the route divides by (omega1 - omega2)/F twice per
+/// order, first for the generating function, and that division is ours to pass. The
+/// computation is not changed; the test below compares the two.
+fn symbolic_counting(n: u32, on_order: impl Fn(u32)) -> Result<NormalForm<Param>, String> {
+    let h = even_hamiltonian(n);
+    let w = [1, 1, 1, 0, 0];
+    let parts: Vec<CdPoly> = (0..=n)
+        .map(|d| CdPoly::from_rat(&h.weighted_part(&w, d as u64)))
+        .collect();
+    let calls = AtomicU32::new(0);
+    let (h, _) = reversible::normalize(&parts, |p| {
+        let c = calls.fetch_add(1, Ordering::Relaxed);
+        if c % 2 == 0 {
+            on_order(2 + c / 2);
+        }
+        // (omega1 - omega2)/F = 4 G^2 = 4
+        p.scale_frac(1, 4)
+    });
+    let p = Params::symbolic();
+    Ok(NormalForm {
+        order: n,
+        omega: vec![p.omega1(), p.omega2().neg()],
+        actions: w_vars(),
+        h: to_param(&h).map_err(|e| e.to_string())?,
+        generators: Generators::None,
+    })
 }
 
 fn check_order(n: u32) -> Result<(), String> {
@@ -98,21 +152,33 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         return Err("--generators is available with --format text or json".into());
     }
     let text = match &a.at {
-        None if a.generators => with_generators(
-            &kamnf_birkhoff::invariant_route::consolidate::symbolic_fast_with_generators(a.order)
-                .map_err(|e| e.to_string())?,
-            None,
-            a.format,
-        ),
+        None if a.generators => {
+            let bar = Progress::spinner(&format!(
+                "kamnf normal-form: H{} with generating functions",
+                2 * a.order
+            ));
+            let nf =
+                kamnf_birkhoff::invariant_route::consolidate::symbolic_fast_with_generators(
+                    a.order,
+                )
+                .map_err(|e| e.to_string())?;
+            drop(bar);
+            with_generators(&nf, None, a.format)
+        }
         None => render(
-            &symbolic_fast(a.order).map_err(|e| e.to_string())?,
+            &symbolic_with_progress(a.order, "kamnf normal-form")?,
             None,
             a.format,
         ),
         Some(s) => {
             let [f1, f2, mu] = parse_point(s)?;
             let p = Params::at(f1, f2, mu).map_err(|e| e.to_string())?;
+            let bar = Progress::spinner(&format!(
+                "kamnf normal-form: H{} at the point",
+                2 * a.order
+            ));
             let nf = normal_form(&p, a.order).map_err(|e| e.to_string())?;
+            drop(bar);
             if a.generators {
                 with_generators(&nf, Some(&p), a.format)
             } else {
@@ -333,4 +399,35 @@ fn latex_part<S: Show + Ring>(p: &MPoly<S>) -> String {
     lines[last].push_str("\\Bigr)");
     lines[0] = format!("{} \\Bigl({}", common.show(Style::Latex), lines[0]);
     lines.join("\\\\\n")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The route with the order callback is the route: same H, every order reported once.
+    #[test]
+    fn the_counted_route_is_symbolic_fast() {
+        let seen = std::sync::Mutex::new(Vec::new());
+        let a = symbolic_counting(5, |k| seen.lock().unwrap().push(k)).unwrap();
+        let b = symbolic_fast(5).unwrap();
+        assert_eq!(a.h, b.h);
+        assert_eq!(a.omega, b.omega);
+        assert_eq!(*seen.lock().unwrap(), vec![2, 3, 4, 5]);
+    }
+
+    #[test]
+    fn points_outside_f1_gt_f2_gt_0_are_refused() {
+        for (at, f1, f2) in [
+            ("f1=1,f2=3,mu=1/2", "1", "3"),
+            ("f1=3,f2=0,mu=1/2", "3", "0"),
+            ("f1=3,f2=-1,mu=1/2", "3", "-1"),
+        ] {
+            assert_eq!(
+                parse_point(at).unwrap_err(),
+                format!("--at: need f1 > f2 > 0 (the assumption under eq. (HamToBeNormaled)); got f1 = {f1}, f2 = {f2}")
+            );
+        }
+        assert!(parse_point("f1=3,f2=1,mu=-1/2").is_ok());
+    }
 }

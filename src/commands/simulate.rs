@@ -3,7 +3,8 @@
 //! (crate kamnf-kirchhoff).
 
 use super::vehicle::VehicleArgs;
-use crate::output::{json, Format};
+use crate::output::{json, num, save_figure_both, DataFormat};
+use crate::progress::with_counter as with_progress;
 use crate::Outcome;
 use kamnf_kirchhoff::dissipation::Dissipation;
 use kamnf_kirchhoff::experiments::{
@@ -12,14 +13,24 @@ use kamnf_kirchhoff::experiments::{
 };
 use kamnf_kirchhoff::spectrum::critical;
 use kamnf_kirchhoff::Vehicle;
+use kamnf_kirchhoff::classify::Region;
 use kamnf_paper::numerics::{
-    spectrum_statements, stabustab_statements, transition_statements, Statement, Verdict,
+    interior_region, spectrum_statements, stabustab_statements, transition_statements,
+    Statement, Verdict,
 };
-use kamnf_plot::{save_both, Axis, Curve, Panel, Rule};
+use kamnf_plot::{Axis, Curve, Panel, Rule};
 use serde::Serialize;
-use std::io::{IsTerminal, Write};
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-use std::time::{Duration, Instant};
+use std::sync::atomic::AtomicU64;
+use std::time::Instant;
+
+/// Largest dissipation accepted (the paper's runs use .05 and .1).
+pub const EPS_MAX: f64 = 100.0;
+/// Most worker threads accepted.
+pub const THREADS_MAX: usize = 1024;
+/// The margins from C1, C2 inside which kamnf-paper's statements leave a P_e value out: the
+/// spectrum's and the transition runs'.
+const SPECTRUM_MARGIN: f64 = 0.02;
+const TRANSITION_MARGIN: f64 = 0.04;
 
 /// Run length of the shortened default, as a fraction of the paper's.
 pub const SHORT_FRACTION: f64 = 0.02;
@@ -63,31 +74,31 @@ With --Pe, one run is made instead of the figures, at eq. (numparams) or at the 
 Examples:\n  kamnf simulate\n  kamnf simulate --full --figure stabustab --out-dir figs\n  kamnf simulate --Pe 1.5 --eps 0.05 --q1 0.05 --nu1 0.01 --periods 2000\n  kamnf simulate --Pe 1.2 --I1 3 --M1 2 --M3 0.7 --m 1.2 --l 0.4 --g 9.81 --Se 4 --periods 500"
 )]
 pub struct Args {
-    #[arg(long, value_enum, default_value_t = Figure::All)]
+    #[arg(long, value_enum, default_value_t = Figure::All, conflicts_with = "pe")]
     pub figure: Figure,
     /// the paper's run lengths (3e5 / 1.2e6 periods) and 51 values of P_e
-    #[arg(long)]
+    #[arg(long, conflicts_with = "pe")]
     pub full: bool,
     /// run length as a fraction of the paper's (overrides the default 0.02 and --full)
-    #[arg(long)]
+    #[arg(long, conflicts_with = "pe")]
     pub fraction: Option<f64>,
     /// where the figures are written, each as SVG and PNG: numeric-stabustab.svg/.png and
     /// numeric-transition.svg/.png
-    #[arg(long, default_value = ".")]
+    #[arg(long, default_value = ".", conflicts_with = "pe")]
     pub out_dir: String,
-    /// worker threads (default: all cores)
-    #[arg(long)]
+    /// worker threads, 1..=1024 (default: all cores)
+    #[arg(long, conflicts_with = "pe")]
     pub threads: Option<usize>,
     /// time step of Figure numeric-stabustab and of a single run
     #[arg(long, default_value_t = ex::STABUSTAB_DT, allow_hyphen_values = true)]
     pub dt: f64,
     /// number of P_e values of the transition runs (default 11, or 51 with --full)
-    #[arg(long)]
+    #[arg(long, conflicts_with = "pe")]
     pub transition_points: Option<usize>,
     /// number of P_e values of the spectrum (Newton) sweep
-    #[arg(long, default_value_t = 126)]
+    #[arg(long, default_value_t = 126, conflicts_with = "pe")]
     pub spectrum_points: usize,
-    /// samples of r(t) and Delta H(t) kept per run
+    /// samples of r(t) and Delta H(t) kept per run, 2..=1000000
     #[arg(long, default_value_t = 1500)]
     pub samples: usize,
     /// single run: vertical momentum P_e
@@ -96,56 +107,23 @@ pub struct Args {
     /// single run: the vehicle (the figures are at eq. (numparams))
     #[command(flatten)]
     pub vehicle: VehicleArgs,
-    /// single run: dissipation eps
-    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
+    /// single run: dissipation eps, 0..=100
+    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true, requires = "pe")]
     pub eps: f64,
     /// single run: initial q1 (q2 = p1 = p2 = 0)
-    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true, requires = "pe")]
     pub q1: f64,
     /// single run: nu^a_1 (nu^a_2 = 0, nu^a_3 = P_e)
-    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true, requires = "pe")]
     pub nu1: f64,
     /// dissipation field: dvf2 (R, as the paper says) or dvf1 (the unprojected -grad_p H/F_p)
     #[arg(long, value_enum, default_value_t = DissipationArg::Dvf2)]
     pub dissipation: DissipationArg,
     /// single run: length in periods 2 pi/omega
-    #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true, requires = "pe")]
     pub periods: f64,
-    #[arg(long, value_enum, default_value_t = Format::Text)]
-    pub format: Format,
-}
-
-/// Runs `f` while a progress bar is drawn on stderr, only when stderr is a terminal.
-fn with_progress<T>(what: &str, total: u64, counter: &AtomicU64, f: impl FnOnce() -> T) -> T {
-    if !std::io::stderr().is_terminal() {
-        return f();
-    }
-    let done = AtomicBool::new(false);
-    let start = Instant::now();
-    std::thread::scope(|s| {
-        s.spawn(|| {
-            while !done.load(Ordering::Relaxed) {
-                std::thread::sleep(Duration::from_millis(250));
-                let n = counter.load(Ordering::Relaxed);
-                let frac = (n as f64 / total.max(1) as f64).min(1.0);
-                let el = start.elapsed().as_secs_f64();
-                let width = 30;
-                let filled = (frac * width as f64) as usize;
-                let _ = write!(
-                    std::io::stderr(),
-                    "\r{what} [{}{}] {:5.1}%  {:.2e} steps/s  {el:.0}s ",
-                    "#".repeat(filled),
-                    " ".repeat(width - filled),
-                    100.0 * frac,
-                    n as f64 / el.max(1e-9)
-                );
-            }
-            let _ = writeln!(std::io::stderr());
-        });
-        let r = f();
-        done.store(true, Ordering::Relaxed);
-        r
-    })
+    #[arg(long, value_enum, default_value_t = DataFormat::Text)]
+    pub format: DataFormat,
 }
 
 #[derive(Serialize)]
@@ -183,8 +161,7 @@ struct StabRun {
 
 /// Writes `dir/stem.svg` and `dir/stem.png`; the paths written.
 fn write_figure(dir: &str, stem: &str, f: &kamnf_plot::Figure) -> Result<Vec<String>, String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {dir}: {e}"))?;
-    Ok(save_both(f, std::path::Path::new(dir), stem)?)
+    save_figure_both(f, std::path::Path::new(dir), stem)
 }
 
 fn collect<T>(v: Vec<Result<T, kamnf_kirchhoff::Error>>) -> Result<Vec<T>, String> {
@@ -239,6 +216,31 @@ fn stabustab_figure(runs: &[(Labelled, RunResult)], fraction: f64) -> kamnf_plot
     )
 }
 
+/// The y range of the zoom panels: the paper's (-2e-6 ... 5e-6) shows the sign change of
+/// the small real parts at C1, so the range is chosen from the positive real parts in the
+/// gap (the dissipation-induced instability): up to 1.6 times the largest, down to -0.4
+/// times that, the proportions of the paper's. Without positive real parts there, the
+/// largest |Re| below sqrt(C2), symmetric.
+fn zoom_range(v: &Vehicle, spec: &[(f64, Vec<SpectrumPoint>)], pe_c2: f64) -> (f64, f64) {
+    let gap_max = spec
+        .iter()
+        .flat_map(|(_, pts)| pts.iter())
+        .filter(|p| interior_region(v, p.pe, SPECTRUM_MARGIN) == Some(Region::Gap))
+        .flat_map(|p| p.eigenvalues.iter().map(|z| z.re))
+        .fold(0.0f64, f64::max);
+    if gap_max > 0.0 {
+        return (-0.4 * 1.6 * gap_max, 1.6 * gap_max);
+    }
+    let zoom = spec
+        .iter()
+        .flat_map(|(_, pts)| pts.iter())
+        .filter(|p| p.pe < pe_c2 - 0.03)
+        .flat_map(|p| p.eigenvalues.iter().map(|z| z.re.abs()))
+        .fold(0.0f64, f64::max)
+        .max(1e-12);
+    (-1.2 * zoom, 1.2 * zoom)
+}
+
 fn transition_figure(
     v: &Vehicle,
     runs: &[RunResult],
@@ -253,23 +255,17 @@ fn transition_figure(
         pe_c2 = c2.sqrt();
     }
     let pe_axis = || Axis::linear("P_e").range(0.0, PE_MAX);
+    // the four real parts in one colour: one legend entry, one colour
     let re_series = |pts: &[SpectrumPoint]| -> Vec<Curve> {
         (0..4)
             .map(|i| {
                 let label = if i == 0 { "Re lambda_i" } else { "" };
                 let p = pts.iter().map(|p| (p.pe, p.eigenvalues[i].re)).collect();
-                Curve::dots(label, p, 1.6)
+                Curve::dots(label, p, 1.6).with_color(kamnf_plot::palette(0))
             })
             .collect()
     };
-    // the zoom: real parts below sqrt(C2) (cf. the two vertical scales of the paper)
-    let zoom = spec
-        .iter()
-        .flat_map(|(_, pts)| pts.iter())
-        .filter(|p| p.pe < pe_c2 - 0.03)
-        .flat_map(|p| p.eigenvalues.iter().map(|z| z.re.abs()))
-        .fold(0.0f64, f64::max)
-        .max(1e-12);
+    let (zlo, zhi) = zoom_range(v, spec, pe_c2);
     let mut panels = Vec::new();
     for (eps, pts) in spec {
         panels.push(Panel {
@@ -285,7 +281,7 @@ fn transition_figure(
         panels.push(Panel {
             title: format!("zoom of the real parts, eps = {eps}"),
             x: pe_axis(),
-            y: Axis::linear("Re").range(-1.2 * zoom, 1.2 * zoom),
+            y: Axis::linear("Re").range(zlo, zhi),
             series: re_series(pts),
             rules: rules.clone(),
             ..Panel::default()
@@ -323,7 +319,20 @@ fn single(a: &Args) -> Result<Outcome, String> {
     let v = &v;
     let pe = a.pe.unwrap_or(0.0);
     if !(a.periods > 0.0 && a.periods.is_finite()) {
-        return Err(format!("--periods {} is not positive", a.periods));
+        return Err(format!("--periods {} is not positive", num(a.periods)));
+    }
+    if !(0.0..=EPS_MAX).contains(&a.eps) {
+        return Err(format!(
+            "--eps {}: the dissipation must be in 0..={EPS_MAX}",
+            num(a.eps)
+        ));
+    }
+    if !a.q1.is_finite() || !a.nu1.is_finite() {
+        return Err(format!(
+            "--q1 {} --nu1 {}: not finite numbers",
+            num(a.q1),
+            num(a.nu1)
+        ));
     }
     let probe = RunSpec {
         se,
@@ -338,8 +347,12 @@ fn single(a: &Args) -> Result<Outcome, String> {
     };
     probe.validate()?;
     let steps = (a.periods * period(v, se, pe) / a.dt).round().max(1.0);
-    if steps > 1e12 {
-        return Err(format!("{steps:e} steps is too many"));
+    if !(steps <= 1e12) {
+        return Err(format!(
+            "--periods {} with --dt {}: {steps:e} steps is too many (at most 1e12)",
+            num(a.periods),
+            num(a.dt)
+        ));
     }
     let spec = RunSpec {
         steps: steps as u64,
@@ -348,18 +361,19 @@ fn single(a: &Args) -> Result<Outcome, String> {
     let counter = AtomicU64::new(0);
     let r = with_progress("run", spec.steps, &counter, || ex::run(v, &spec, &counter))?;
     let text = match a.format {
-        Format::Json => json(&r),
-        _ => format!(
-            "One run at {}, dissipation eq. ({}): P_e = {pe}, eps = {}, q1 = {}, nu^a_1 = {}, dt = {}, {} periods ({} steps)\n\
+        DataFormat::Json => json(&r),
+        DataFormat::Text => format!(
+            "One run at {}, dissipation eq. ({}): P_e = {}, eps = {}, q1 = {}, nu^a_1 = {}, dt = {}, {} periods ({} steps)\n\
              max r = {:.6}{}\nH(end) - H(0) = {:.6e}\nmax |L - L(0)| = {:.3e} (L = q1 p2 - q2 p1; conserved only at nu^a_1 = 0)\n\
              {:.3} s, {:.3e} steps/s\n",
             a.vehicle.describe(),
             spec.dissipation.name(),
-            a.eps,
-            a.q1,
-            a.nu1,
-            a.dt,
-            a.periods,
+            num(pe),
+            num(a.eps),
+            num(a.q1),
+            num(a.nu1),
+            num(a.dt),
+            num(a.periods),
             spec.steps,
             r.max_r,
             r.stopped_at
@@ -373,12 +387,49 @@ fn single(a: &Args) -> Result<Outcome, String> {
     Ok(Outcome { text, ok: true })
 }
 
-pub fn run(a: &Args) -> Result<Outcome, String> {
-    if a.format == Format::Latex {
-        return Err("--format latex is not supported by simulate (use text or json)".into());
+/// The regions (with the margin kamnf-paper uses) in which each statement needs a P_e value:
+/// the spectrum's statements about the EM-region (P_e > 0), the gap and beyond C2, the
+/// transition runs' about the EM-region and the gap.
+const SPECTRUM_REGIONS: (f64, &[Region]) =
+    (SPECTRUM_MARGIN, &[Region::Em, Region::Gap, Region::Unstable]);
+const TRANSITION_REGIONS: (f64, &[Region]) = (TRANSITION_MARGIN, &[Region::Em, Region::Gap]);
+
+/// Whether `n` P_e values on 0..PE_MAX put one (P_e > 0) inside each region of `need`.
+fn decides(v: &Vehicle, n: usize, need: &(f64, &[Region])) -> bool {
+    let pes = grid(0.0, PE_MAX, n.max(1));
+    need.1.iter().all(|r| {
+        pes.iter()
+            .any(|&pe| pe > 0.0 && interior_region(v, pe, need.0) == Some(*r))
+    })
+}
+
+/// A size that leaves a statement without data would make it vacuous ("[holds]" about
+/// nothing) or a false "[FAILS]": refused, with the accepted range.
+fn sizes_decide(
+    v: &Vehicle,
+    flag: &str,
+    n: usize,
+    max: usize,
+    need: &(f64, &[Region]),
+) -> Result<(), String> {
+    let least = (2..=max).find(|&k| decides(v, k, need)).unwrap_or(max);
+    if n > max || n < 2 || !decides(v, n, need) {
+        return Err(format!(
+            "{flag} {n}: the statements of Section Numerics need a value of P_e in every region; use {least}..={max}"
+        ));
     }
+    Ok(())
+}
+
+pub fn run(a: &Args) -> Result<Outcome, String> {
     if !(a.dt > 0.0 && a.dt.is_finite()) {
-        return Err(format!("--dt {} is not a positive time step", a.dt));
+        return Err(format!("--dt {} is not a positive time step", num(a.dt)));
+    }
+    if !(2..=1_000_000).contains(&a.samples) {
+        return Err(format!(
+            "--samples {}: keep 2..=1000000 samples per run",
+            a.samples
+        ));
     }
     if a.pe.is_some() {
         return single(a);
@@ -390,6 +441,11 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         );
     }
     let v = Vehicle::numparams();
+    if let Some(t) = a.threads {
+        if !(1..=THREADS_MAX).contains(&t) {
+            return Err(format!("--threads {t}: use 1..={THREADS_MAX} worker threads"));
+        }
+    }
     let threads = a
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
@@ -398,7 +454,16 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         .fraction
         .unwrap_or(if a.full { 1.0 } else { SHORT_FRACTION });
     if !(fraction > 0.0 && fraction <= 10.0) {
-        return Err(format!("--fraction {fraction} must be in (0, 10]"));
+        return Err(format!("--fraction {} must be in (0, 10]", num(fraction)));
+    }
+    let n_trans = a.transition_points.unwrap_or(if a.full {
+        FULL_TRANSITION_POINTS
+    } else {
+        SHORT_TRANSITION_POINTS
+    });
+    if matches!(a.figure, Figure::All | Figure::Transition) {
+        sizes_decide(&v, "--spectrum-points", a.spectrum_points, 100_000, &SPECTRUM_REGIONS)?;
+        sizes_decide(&v, "--transition-points", n_trans, 10_000, &TRANSITION_REGIONS)?;
     }
     let shortened = fraction < 1.0;
     let dissipation: Dissipation = a.dissipation.into();
@@ -448,7 +513,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
 
     if matches!(a.figure, Figure::All | Figure::Transition) {
         let t0 = Instant::now();
-        let spe = grid(0.0, PE_MAX, a.spectrum_points.clamp(2, 100_000));
+        let spe = grid(0.0, PE_MAX, a.spectrum_points);
         let mut spec = Vec::new();
         for eps in [0.0, 0.05] {
             let (pts, failed) = spectrum_sweep_with(&v, &spe, eps, ex::SPECTRUM_NU1, dissipation);
@@ -458,12 +523,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             spec.push((eps, pts));
         }
         statements.extend(spectrum_statements(&v, &spec[0].1, &spec[1].1));
-        let n = a.transition_points.unwrap_or(if a.full {
-            FULL_TRANSITION_POINTS
-        } else {
-            SHORT_TRANSITION_POINTS
-        });
-        let pes = grid(0.0, PE_MAX, n.clamp(2, 10_000));
+        let pes = grid(0.0, PE_MAX, n_trans);
         let mut specs = transition_specs(&v, &pes, fraction);
         for s in &mut specs {
             s.dissipation = dissipation;
@@ -495,7 +555,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
 
     let ok = statements.iter().all(|s| s.verdict != Verdict::Fails);
     let text = match a.format {
-        Format::Json => json(&Report {
+        DataFormat::Json => json(&Report {
             shortened,
             fraction,
             dissipation,
@@ -507,7 +567,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             transition: trans_out,
             spectrum: spec_out,
         }),
-        _ => {
+        DataFormat::Text => {
             let mut o = String::new();
             if shortened {
                 o.push_str(&format!(

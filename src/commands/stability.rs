@@ -2,7 +2,7 @@
 //! th:KirStabCond and Theorem Th:KAMUWV (crate kamnf-kirchhoff).
 
 use super::vehicle::VehicleArgs;
-use crate::output::{json, Format};
+use crate::output::{fixed, json, num, save_figure, DataFormat};
 use crate::Outcome;
 use kamnf_kirchhoff::classify::{classify, Classification, Region, TwistDeterminants};
 use kamnf_kirchhoff::experiments::grid;
@@ -20,7 +20,7 @@ pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// vertical momentum P_e (required unless --sweep-Pe)
-    #[arg(long = "Pe", allow_hyphen_values = true)]
+    #[arg(long = "Pe", allow_hyphen_values = true, conflicts_with = "sweep_pe")]
     pub pe: Option<f64>,
     /// a sweep over P_e: a:b:n (n points from a to b)
     #[arg(long = "sweep-Pe", allow_hyphen_values = true)]
@@ -28,8 +28,8 @@ pub struct Args {
     /// write a plot of the sweep to FILE: SVG or PNG, by its extension (.svg, .png)
     #[arg(long, value_name = "FILE")]
     pub plot: Option<String>,
-    #[arg(long, value_enum, default_value_t = Format::Text)]
-    pub format: Format,
+    #[arg(long, value_enum, default_value_t = DataFormat::Text)]
+    pub format: DataFormat,
 }
 
 /// Parses a:b:n.
@@ -42,7 +42,7 @@ pub fn parse_sweep(s: &str) -> Result<(f64, f64, usize), String> {
     let a: f64 = parts[0].trim().parse().map_err(|_| bad())?;
     let b: f64 = parts[1].trim().parse().map_err(|_| bad())?;
     let n: usize = parts[2].trim().parse().map_err(|_| bad())?;
-    if !a.is_finite() || !b.is_finite() || n == 0 || n > 100_000 {
+    if !a.is_finite() || !b.is_finite() || !(b - a).is_finite() || n == 0 || n > 100_000 {
         return Err(format!(
             "--sweep-Pe '{s}': need finite a, b and 1 <= n <= 100000"
         ));
@@ -75,20 +75,32 @@ struct Sweep<'a> {
 
 fn text(c: &Classification, pe: f64, se: f64) -> String {
     let mut o = format!(
-        "Relative equilibrium x_e with P_e = {pe}, S_e = {se}\nregion: {} ({})\n",
+        "Relative equilibrium x_e with P_e = {}, S_e = {}\nregion: {} ({})\n",
+        num(pe),
+        num(se),
         c.region.name(),
         c.meaning
     );
     o.push_str(&format!(
-        "F_p = {:.12}, F_q = {:.12}, F_l = {:.12}  (eq. Fdef)\nF_p^2 S_e^2 + 4 F_p F_q = {:.12}  (eq. KirSpecstab2)\n",
-        c.fp, c.fq, c.fl, c.discriminant
+        "F_p = {}, F_q = {}, F_l = {}  (eq. Fdef)\nF_p^2 S_e^2 + 4 F_p F_q = {}  (eq. KirSpecstab2)\n",
+        fixed(c.fp, 12),
+        fixed(c.fq, 12),
+        fixed(c.fl, 12),
+        fixed(c.discriminant, 12)
     ));
     o.push_str("eigenvalues (eq. redevals and conjugates):");
     for z in &c.eigenvalues {
-        o.push_str(&format!(" {:+.12}{:+.12}i", z.re, z.im));
+        let sign = |x: f64| if x.is_sign_negative() { "" } else { "+" };
+        o.push_str(&format!(
+            " {}{}{}{}i",
+            sign(z.re),
+            fixed(z.re, 12),
+            sign(z.im),
+            fixed(z.im, 12)
+        ));
     }
     o.push('\n');
-    let show = |x: Option<f64>| x.map_or("none (M1 = M3)".to_string(), |v| format!("{v:.12}"));
+    let show = |x: Option<f64>| x.map_or("none (M1 = M3)".to_string(), |v| fixed(v, 12));
     o.push_str(&format!(
         "C1 = {}, C2 = {}  (EM for P_e^2 < C1, spectrally stable for P_e^2 < C2 when M1 > M3)\n",
         show(c.c1),
@@ -96,14 +108,17 @@ fn text(c: &Classification, pe: f64, se: f64) -> String {
     ));
     o.push_str(&format!(
         "critical P_e: sqrt(C1) = {}, sqrt(C2) = {}\n",
-        c.pe_c1.map_or("none".into(), |v| format!("{v:.12}")),
-        c.pe_c2.map_or("none".into(), |v| format!("{v:.12}"))
+        c.pe_c1.map_or("none".into(), |v| fixed(v, 12)),
+        c.pe_c2.map_or("none".into(), |v| fixed(v, 12))
     ));
     match &c.twist {
         Some(t) => {
             o.push_str(&format!(
-                "twist (Th:KAMUWV): f1 = {:.12}, f2 = {:.12}, mu = {:.12}  [{}]\n",
-                t.f1, t.f2, t.mu, t.scaling
+                "twist (Th:KAMUWV): f1 = {}, f2 = {}, mu = {}  [{}]\n",
+                fixed(t.f1, 12),
+                fixed(t.f2, 12),
+                fixed(t.mu, 12),
+                t.scaling
             ));
             for d in &t.determinants {
                 o.push_str(&format!(
@@ -198,10 +213,28 @@ fn plot(pts: &[(f64, Classification)], v: &Vehicle, se: f64) -> Figure {
     )
 }
 
-pub fn run(a: &Args) -> Result<Outcome, String> {
-    if a.format == Format::Latex {
-        return Err("--format latex is not supported by stability (use text or json)".into());
+/// Every number of the classification is finite (JSON would write NaN as null, the text as
+/// NaN); the inputs are named otherwise.
+fn finite(c: &Classification, pe: f64, se: f64) -> Result<(), String> {
+    let mut xs = vec![c.fp, c.fq, c.fl, c.discriminant];
+    xs.extend(c.eigenvalues.iter().flat_map(|z| [z.re, z.im]));
+    xs.extend([c.c1, c.c2, c.pe_c1, c.pe_c2].into_iter().flatten());
+    if let Some(t) = &c.twist {
+        xs.extend([t.f1, t.f2, t.mu]);
+        // a determinant that is not finite is reported as "zero to rounding"
     }
+    if xs.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(format!(
+            "--Pe {} with --Se {}: an intermediate leaves the range of f64 (make the inputs smaller)",
+            num(pe),
+            num(se)
+        ))
+    }
+}
+
+pub fn run(a: &Args) -> Result<Outcome, String> {
     let (v, se) = a.vehicle.vehicle()?;
     let dets = TwistDeterminants::new()?;
     if let Some(s) = &a.sweep_pe {
@@ -213,14 +246,16 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         let mut pts = Vec::new();
         for pe in grid(lo, hi, n) {
             let e = Equilibrium::new(v, se, pe)?;
-            pts.push((pe, classify(&e, Some(&dets))));
+            let c = classify(&e, Some(&dets));
+            finite(&c, pe, se)?;
+            pts.push((pe, c));
         }
         if let Some(file) = &a.plot {
-            plot(&pts, &v, se).save(std::path::Path::new(file))?;
+            save_figure(&plot(&pts, &v, se), std::path::Path::new(file))?;
         }
         let cc = critical(&v, se);
         let text = match a.format {
-            Format::Json => json(&Sweep {
+            DataFormat::Json => json(&Sweep {
                 parameters: &v,
                 se,
                 c1: cc.map(|c| c.0),
@@ -235,12 +270,14 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
                     })
                     .collect(),
             }),
-            _ => {
+            DataFormat::Text => {
                 let mut o = format!(
-                    "Sweep of P_e over {lo}..{hi} ({n} points), S_e = {}; C1 = {}, C2 = {}\n{:>14}  {:<12} {:>16}  twist\n",
-                    se,
-                    cc.map_or("none".into(), |c| format!("{:.12}", c.0)),
-                    cc.map_or("none".into(), |c| format!("{:.12}", c.1)),
+                    "Sweep of P_e over {}..{} ({n} points), S_e = {}; C1 = {}, C2 = {}\n{:>14}  {:<12} {:>16}  twist\n",
+                    num(lo),
+                    num(hi),
+                    num(se),
+                    cc.map_or("none".into(), |c| fixed(c.0, 12)),
+                    cc.map_or("none".into(), |c| fixed(c.1, 12)),
                     "P_e",
                     "region",
                     "max Re lambda"
@@ -251,7 +288,8 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
                         format!("non-zero: {}", t.nonzero.join(" "))
                     });
                     o.push_str(&format!(
-                        "{pe:>14.6}  {:<12} {re:>16.6e}  {tw}\n",
+                        "{:>14}  {:<12} {re:>16.6e}  {tw}\n",
+                        fixed(*pe, 6),
                         c.region.name()
                     ));
                 }
@@ -270,14 +308,15 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         a.pe.ok_or("give --Pe (vertical momentum) or --sweep-Pe a:b:n")?;
     let e = Equilibrium::new(v, se, pe)?;
     let c = classify(&e, Some(&dets));
+    finite(&c, pe, se)?;
     let text = match a.format {
-        Format::Json => json(&One {
+        DataFormat::Json => json(&One {
             parameters: &v,
             se,
             pe,
             c: &c,
         }),
-        _ => text(&c, pe, se),
+        DataFormat::Text => text(&c, pe, se),
     };
     Ok(Outcome { text, ok: true })
 }

@@ -22,6 +22,17 @@ pub struct Vehicle {
     pub g: f64,
 }
 
+/// A float in a message: `{x}` where that is short, scientific notation for the very large
+/// and very small (never 300 digits).
+pub fn show(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || !a.is_finite() || (1e-5..1e15).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 impl Vehicle {
     /// Checks eq. (param): I1 > 0, I3 > 0, M1 > 0, M3 > 0, I1 M1 - m^2 l^2 > 0 (and that every
     /// value is finite).
@@ -46,22 +57,45 @@ impl Vehicle {
         ] {
             if !x.is_finite() {
                 return Err(Error::Invalid(format!(
-                    "{name} = {x} is not a finite number"
+                    "{name} = {} is not a finite number",
+                    show(x)
                 )));
             }
         }
         for (name, x) in [("I1", i1), ("I3", i3), ("M1", m1), ("M3", m3)] {
             if x <= 0.0 {
                 return Err(Error::Invalid(format!(
-                    "{name} = {x} violates eq. (param): {name} > 0"
+                    "{name} = {} violates eq. (param): {name} > 0",
+                    show(x)
                 )));
             }
         }
         let det = v.det();
-        if det <= 0.0 || !det.is_finite() {
+        if det.is_finite() && det <= 0.0 {
             return Err(Error::Invalid(format!(
-                "I1*M1 - m^2*l^2 = {det} violates eq. (param): I1 M1 - m^2 l^2 > 0"
+                "I1*M1 - m^2*l^2 = {} violates eq. (param): I1 M1 - m^2 l^2 > 0",
+                show(det)
             )));
+        }
+        // every combination the model uses must stay in f64's finite range
+        for (what, x) in [
+            ("I1 M1 - m^2 l^2", det),
+            ("m g l", v.mgl()),
+            ("F_p = M1/(I1 M1 - m^2 l^2)", v.fp()),
+            ("1/M3 - 1/M1", v.added_mass_gap()),
+        ] {
+            if !x.is_finite() || (x == 0.0 && what.starts_with("F_p")) {
+                return Err(Error::Invalid(format!(
+                    "{what} = {} at I1 = {}, M1 = {}, M3 = {}, m = {}, l = {}, g = {}: the parameters leave the range of f64",
+                    show(x),
+                    show(i1),
+                    show(m1),
+                    show(m3),
+                    show(m),
+                    show(l),
+                    show(g)
+                )));
+            }
         }
         Ok(v)
     }
@@ -129,6 +163,19 @@ mod tests {
             "{e}"
         );
         assert!(Vehicle::new(4.0, 1.0, 1.0, 0.5, f64::NAN, 1.0, 1.0).is_err());
+        // finite inputs whose combinations overflow, named in scientific notation
+        let e = Vehicle::new(4.0, 1.0, 1.0, 0.5, 1e200, 1e200, 1.0).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "I1 M1 - m^2 l^2 = -inf at I1 = 4, M1 = 1, M3 = 0.5, m = 1e200, l = 1e200, g = 1: the parameters leave the range of f64"
+        );
+        let e = Vehicle::new(4.0, 1.0, 1.0, 1e-320, 1.0, 1.0, 1.0).unwrap_err();
+        assert!(e.to_string().starts_with("1/M3 - 1/M1 = inf"), "{e}");
+        let e = Vehicle::new(1e308, 1.0, 1.0, 0.5, 1.0, 1.0, 1.0);
+        assert!(e.is_ok());
+        assert_eq!(show(1e308), "1e308");
+        assert_eq!(show(-1.5e-300), "-1.5e-300");
+        assert_eq!(show(0.5), "0.5");
         // top heavy (l < 0) is allowed
         assert!(Vehicle::new(4.0, 1.0, 1.0, 0.5, 1.0, -1.0, 1.0).is_ok());
     }

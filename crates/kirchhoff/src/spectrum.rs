@@ -2,7 +2,7 @@
 //! Section "Simulations" and the critical values of P_e.
 
 use crate::error::Error;
-use crate::params::Vehicle;
+use crate::params::{show, Vehicle};
 use serde::Serialize;
 
 /// A complex number: [`kamnf_poly::C64`] (num-complex's type).
@@ -31,12 +31,44 @@ pub struct Equilibrium {
 impl Equilibrium {
     pub fn new(vehicle: Vehicle, se: f64, pe: f64) -> Result<Self, Error> {
         if !se.is_finite() {
-            return Err(Error::Invalid(format!("S_e = {se} is not a finite number")));
+            return Err(Error::Invalid(format!(
+                "S_e = {} is not a finite number",
+                show(se)
+            )));
         }
         if !pe.is_finite() {
-            return Err(Error::Invalid(format!("P_e = {pe} is not a finite number")));
+            return Err(Error::Invalid(format!(
+                "P_e = {} is not a finite number",
+                show(pe)
+            )));
         }
-        Ok(Equilibrium { vehicle, se, pe })
+        let e = Equilibrium { vehicle, se, pe };
+        // every intermediate of eqs. (Fdef), (KirSpecstab2), (redevals) must be finite, or
+        // the classification reads NaN as a boundary
+        let eig = e.eigenvalues();
+        for (what, x) in [
+            ("F_q = m g l - P_e^2 (1/M3 - 1/M1)", e.fq()),
+            ("F_l = m l P_e/M1", e.fl()),
+            ("F_p^2 S_e^2 + 4 F_p F_q", e.discriminant()),
+            ("F_p^2 S_e^2 + 4 F_p |F_q|", {
+                let fp = e.fp();
+                fp * fp * se * se + 4.0 * fp * e.fq().abs()
+            }),
+            ("an eigenvalue of eq. (redevals)", {
+                let m = eig.iter().map(|z| z.re.abs().max(z.im.abs()));
+                m.fold(0.0, f64::max)
+            }),
+        ] {
+            if !x.is_finite() {
+                return Err(Error::Invalid(format!(
+                    "S_e = {}, P_e = {}: {what} is {}, outside the range of f64 (make |S_e| or |P_e| smaller)",
+                    show(se),
+                    show(pe),
+                    show(x)
+                )));
+            }
+        }
+        Ok(e)
     }
 
     pub fn fp(&self) -> f64 {
@@ -154,6 +186,22 @@ mod tests {
         // Delta t ~ .04453 is 80 steps per period at P_e = 1.5.
         let dt = at(1.5).period() / 80.0;
         assert!((dt - 0.04453).abs() < 5e-6, "{dt}");
+    }
+
+    #[test]
+    fn overflowing_inputs_are_refused_by_name() {
+        let v = Vehicle::numparams();
+        let e = Equilibrium::new(v, 6.0, 1e308).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "S_e = 6, P_e = 1e308: F_q = m g l - P_e^2 (1/M3 - 1/M1) is -inf, outside the range of f64 (make |S_e| or |P_e| smaller)"
+        );
+        let e = Equilibrium::new(v, 1e308, 1.5).unwrap_err().to_string();
+        assert!(
+            e.starts_with("S_e = 1e308, P_e = 1.5: F_p^2 S_e^2 + 4 F_p F_q is inf"),
+            "{e}"
+        );
+        assert!(Equilibrium::new(v, 1e150, 1.5).is_ok());
     }
 
     #[test]
