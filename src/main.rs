@@ -84,7 +84,7 @@ fn main() -> ExitCode {
                     .copied()
                     .take_while(|l| l.starts_with('-') || l.starts_with('<'))
                     .collect();
-                first = format!("{} {}", first.trim_end_matches(':'), names.join(", "));
+                first = format!("{first} {}", names.join(", "));
             }
             if let Some(p) = rest.iter().find(|l| l.starts_with("[possible values:")) {
                 first = format!("{first} {p}");

@@ -129,13 +129,15 @@ mod tests {
         let b = ProgressBar::with_draw_target(Some(10), ProgressDrawTarget::term_like(Box::new(
             Sink,
         )));
-        let v = with_counter_on(b.clone(), "work", &counter, || {
+        let seen = b.clone();
+        let v = with_counter_on(b, "work", &counter, || {
             counter.store(7, Ordering::Relaxed);
-            std::thread::sleep(Duration::from_millis(250));
-            42
+            std::thread::sleep(Duration::from_millis(350));
+            seen.position()
         });
-        assert_eq!(v, 42);
-        assert_eq!(b.position(), 7);
+        // the bar's thread read the counter while the work ran
+        assert_eq!(v, 7);
+        assert!(seen.is_finished());
     }
 
     #[derive(Debug)]

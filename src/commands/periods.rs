@@ -2,9 +2,9 @@
 //! SO(2)-reduced motion of eq. (HamToBeNormaled), integrated numerically, against the periods
 //! of the truncated normal forms H^nf_2i of eq. (nfs) (Table nf-ok-table).
 
-use crate::output::{json, latex_document, Format};
+use crate::output::{json, latex_document, save_figure, Format};
+use crate::progress::Progress;
 use crate::Outcome;
-use kamnf_birkhoff::invariant_route::consolidate::symbolic_fast;
 use kamnf_birkhoff::invariant_route::route::MAX_ORDER;
 use kamnf_periodcheck::float::{to_fixed, to_sci};
 use kamnf_periodcheck::nf_period::NfNumeric;
@@ -16,7 +16,6 @@ use kamnf_poly::{MPoly, Param};
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 use std::collections::BTreeMap;
-use std::io::IsTerminal;
 
 /// `--precision`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
@@ -175,6 +174,8 @@ struct JsonRow {
     tnf_over_t0: ByOrder<String>,
     /// `r` as a decimal string like every other number (null where it is undefined).
     r: ByOrder<Option<String>>,
+    /// Whether `r` comes from a difference below the precision's floor (noise, not an order).
+    r_at_floor: ByOrder<bool>,
     energy: String,
     momentum: String,
 }
@@ -193,6 +194,7 @@ const CONVENTION: &str = "q = eps*q0, u = eps*p0 in eq. (HamToBeNormaled); T = p
 
 /// The JSON document of `--format json`, typed (the report embeds it as it is).
 pub fn json_doc<R: Real>(a: &Args, t: &Table<R>) -> impl Serialize {
+    let marks = at_floor(t);
     let params: BTreeMap<&'static str, String> = [
         ("f1", a.f1.clone()),
         ("f2", a.f2.clone()),
@@ -210,7 +212,8 @@ pub fn json_doc<R: Real>(a: &Args, t: &Table<R>) -> impl Serialize {
         rows: t
             .rows
             .iter()
-            .map(|r| JsonRow {
+            .enumerate()
+            .map(|(j, r)| JsonRow {
                 eps: full(r.eps),
                 t_over_t0: full(r.t / t.t0),
                 tnf_over_t0: ByOrder(
@@ -225,6 +228,13 @@ pub fn json_doc<R: Real>(a: &Args, t: &Table<R>) -> impl Serialize {
                         .iter()
                         .zip(&r.r)
                         .map(|(o, v)| (*o, v.map(|x| format!("{x:.6}"))))
+                        .collect(),
+                ),
+                r_at_floor: ByOrder(
+                    t.orders
+                        .iter()
+                        .enumerate()
+                        .map(|(k, o)| (*o, marks[j][k]))
                         .collect(),
                 ),
                 energy: to_sci(r.energy, R::DIGITS),
@@ -253,16 +263,22 @@ pub fn render<R: Real>(a: &Args, t: &Table<R>) -> Result<String, String> {
                 ));
             }
             s.push('\n');
-            for r in &t.rows {
+            let marks = at_floor(t);
+            for (j, r) in t.rows.iter().enumerate() {
                 s.push_str(&format!(
                     "{:<12} {:<w$}",
                     format!("{:e}", r.eps.to_f64()),
                     full(r.t / t.t0)
                 ));
                 for (k, v) in r.tnf.iter().enumerate() {
-                    let rr = r.r[k].map(|x| format!("{x:.3}")).unwrap_or_default();
+                    let star = if marks[j][k] { "*" } else { "" };
+                    let rr = r.r[k].map(|x| format!("{x:.3}{star}")).unwrap_or_default();
                     s.push_str(&format!(" {:<w$} {:>7}", full(*v / t.t0), rr));
                 }
+                s.push('\n');
+            }
+            if marks.iter().flatten().any(|m| *m) {
+                s.push_str(&floor_note::<R>("*"));
                 s.push('\n');
             }
             s
@@ -285,12 +301,14 @@ pub fn latex_body<R: Real>(t: &Table<R>) -> String {
         ));
     }
     s.push_str("\\hline\n\\end{tabular}\n\\end{center}\n");
+    let marks = at_floor(t);
     for (k, o) in t.orders.iter().enumerate() {
         s.push_str(&format!(
             "\\begin{{center}}\\footnotesize\n\\begin{{tabular}}{{|l|l|r|}}\n\\hline\n$\\epsilon$ & $T^{{\\text{{nf}}}}_{{{o}}}(\\epsilon)/T_0$ & $r_{{{o},\\epsilon}}$\\\\\n\\hline\n"
         ));
-        for r in &t.rows {
-            let rr = r.r[k].map(|x| format!("{x:.3}")).unwrap_or_default();
+        for (j, r) in t.rows.iter().enumerate() {
+            let star = if marks[j][k] { "$^*$" } else { "" };
+            let rr = r.r[k].map(|x| format!("{x:.3}{star}")).unwrap_or_default();
             s.push_str(&format!(
                 "{:e} & {} & {rr}\\\\\n",
                 r.eps.to_f64(),
@@ -299,7 +317,53 @@ pub fn latex_body<R: Real>(t: &Table<R>) -> String {
         }
         s.push_str("\\hline\n\\end{tabular}\n\\end{center}\n");
     }
+    if marks.iter().flatten().any(|m| *m) {
+        s.push_str(&format!(
+            "\n\\noindent {}\n",
+            crate::output::tex_text(&floor_note::<R>("(*)"))
+        ));
+    }
     s
+}
+
+/// Differences |T^nf_2i - T|/T0 below this sit at the precision's floor: 2^10 unit roundoffs
+/// (the integrator's tolerance is 5e-14 in f64, 1e-29 in dd; T/T0 is near 1).
+pub fn floor<R: Real>() -> f64 {
+    1024.0 * R::UNIT_ROUNDOFF
+}
+
+/// For each row and order: whether r is defined and one of the two differences it compares
+/// is below [`floor`], so that r is noise rather than a convergence order.
+pub fn at_floor<R: Real>(t: &Table<R>) -> Vec<Vec<bool>> {
+    let d = |j: usize, k: usize| {
+        let r = &t.rows[j];
+        ((r.tnf[k] - r.t) / t.t0).abs().to_f64()
+    };
+    (0..t.rows.len())
+        .map(|j| {
+            (0..t.orders.len())
+                .map(|k| {
+                    t.rows[j].r[k].is_some()
+                        && j + 1 < t.rows.len()
+                        && (d(j, k) < floor::<R>() || d(j + 1, k) < floor::<R>())
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The note under a table with marked values.
+fn floor_note<R: Real>(mark: &str) -> String {
+    format!(
+        "{mark} r from a difference |T^nf_2i - T|/T0 below {:.1e}, the floor of precision {}: rounding noise, not a convergence order{}",
+        floor::<R>(),
+        R::NAME,
+        if R::NAME == "f64" {
+            " (use --precision dd)"
+        } else {
+            ""
+        }
+    )
 }
 
 /// The log-log plot of |T^nf_2i - T|/T0 against eps.
@@ -330,18 +394,12 @@ fn run_in<R: Real>(a: &Args, orders: &[u32], h: &[MPoly<Param>]) -> Result<Strin
     let cfg = config::<R>(a, orders)?;
     kamnf_periodcheck::hamiltonian::Model::new(cfg.f1, cfg.f2, cfg.mu)?;
     let nf = NfNumeric::from_symbolic(h, cfg.f1, cfg.f2, cfg.mu)?;
-    let tty = std::io::stderr().is_terminal();
-    let t = compute(&cfg, &nf, |j, n| {
-        if tty {
-            eprint!("\rkamnf periods: eps {}/{n} ", j + 1);
-        }
-    });
-    if tty {
-        eprint!("\r\x1b[K");
-    }
+    let bar = Progress::spinner("kamnf periods");
+    let t = compute(&cfg, &nf, |j, n| bar.step("kamnf periods: eps", j, n));
+    drop(bar);
     let t = t?;
     if let Some(path) = &a.plot {
-        plot(&t).save(path)?;
+        save_figure(&plot(&t), path)?;
     }
     render(a, &t)
 }
@@ -352,7 +410,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     }
     let orders = parse_orders(&a.orders)?;
     let n = (orders.iter().max().copied().unwrap_or(4) / 2).max(2);
-    let nf = symbolic_fast(n).map_err(|e| e.to_string())?;
+    let nf = super::normal_form::symbolic_with_progress(n, "kamnf periods: normal form")?;
     let text = match a.precision {
         Precision::F64 => run_in::<f64>(a, &orders, &nf.h)?,
         Precision::Dd => run_in::<DD>(a, &orders, &nf.h)?,

@@ -229,7 +229,12 @@ fn zoom_range(v: &Vehicle, spec: &[(f64, Vec<SpectrumPoint>)], pe_c2: f64) -> (f
         .flat_map(|p| p.eigenvalues.iter().map(|z| z.re))
         .fold(0.0f64, f64::max);
     if gap_max > 0.0 {
-        return (-0.4 * 1.6 * gap_max, 1.6 * gap_max);
+        // 1.6 times the largest, rounded up to one significant digit (4.96e-6 -> 5e-6),
+        // so that the ticks (-2e-6, 0, 2e-6, 4e-6) fall inside; the bottom a hair lower
+        let x = 1.6 * gap_max;
+        let m = 10f64.powf(x.log10().floor());
+        let hi = (x / m).ceil() * m;
+        return (-0.4 * hi * (1.0 + 1e-9), hi);
     }
     let zoom = spec
         .iter()
@@ -321,7 +326,8 @@ fn single(a: &Args) -> Result<Outcome, String> {
     if !(a.periods > 0.0 && a.periods.is_finite()) {
         return Err(format!("--periods {} is not positive", num(a.periods)));
     }
-    if !(0.0..=EPS_MAX).contains(&a.eps) {
+    // (a negative eps is refused by the run's own check, with the reason)
+    if a.eps.is_nan() || a.eps > EPS_MAX {
         return Err(format!(
             "--eps {}: the dissipation must be in 0..={EPS_MAX}",
             num(a.eps)
@@ -347,7 +353,7 @@ fn single(a: &Args) -> Result<Outcome, String> {
     };
     probe.validate()?;
     let steps = (a.periods * period(v, se, pe) / a.dt).round().max(1.0);
-    if !(steps <= 1e12) {
+    if steps.is_nan() || steps > 1e12 {
         return Err(format!(
             "--periods {} with --dt {}: {steps:e} steps is too many (at most 1e12)",
             num(a.periods),
