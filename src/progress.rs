@@ -73,12 +73,7 @@ pub fn with_counter<T>(what: &str, total: u64, counter: &AtomicU64, f: impl FnOn
     with_counter_on(bar(Some(total)), what, counter, f)
 }
 
-fn with_counter_on<T>(
-    b: ProgressBar,
-    what: &str,
-    counter: &AtomicU64,
-    f: impl FnOnce() -> T,
-) -> T {
+fn with_counter_on<T>(b: ProgressBar, what: &str, counter: &AtomicU64, f: impl FnOnce() -> T) -> T {
     b.set_style(
         ProgressStyle::with_template(&format!(
             "{what} {{bar:30}} {{percent:>3}}%  {{per_sec}}  {{elapsed}} (eta {{eta}})"
@@ -118,17 +113,15 @@ mod tests {
     fn a_panic_in_the_work_ends_the_bar() {
         let counter = AtomicU64::new(0);
         // a visible bar (drawn nowhere), so that its thread runs
-        let b = ProgressBar::with_draw_target(Some(10), ProgressDrawTarget::term_like(Box::new(
-            Sink,
-        )));
+        let b =
+            ProgressBar::with_draw_target(Some(10), ProgressDrawTarget::term_like(Box::new(Sink)));
         assert!(!b.is_hidden());
         let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             with_counter_on(b, "work", &counter, || -> u32 { panic!("the work fails") })
         }));
         assert!(r.is_err());
-        let b = ProgressBar::with_draw_target(Some(10), ProgressDrawTarget::term_like(Box::new(
-            Sink,
-        )));
+        let b =
+            ProgressBar::with_draw_target(Some(10), ProgressDrawTarget::term_like(Box::new(Sink)));
         let seen = b.clone();
         let v = with_counter_on(b, "work", &counter, || {
             counter.store(7, Ordering::Relaxed);

@@ -41,7 +41,12 @@ fn a_closed_pipe_ends_quietly() {
     out.read_exact(&mut first).unwrap();
     drop(out);
     let mut err = String::new();
-    child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
     let status = child.wait().unwrap();
     assert_eq!(&first, b"Normal form of e");
     assert_eq!(status.code(), Some(0), "{err}");
@@ -52,6 +57,7 @@ fn a_closed_pipe_ends_quietly() {
 fn a_full_disk_is_one_line_and_exit_1() {
     for args in [
         &["errata"][..],
+        &["report"],
         &["stability", "--sweep-Pe", "0:2.5:26"],
         &["normal-form", "--order", "3", "--format", "json"],
     ] {
@@ -63,10 +69,7 @@ fn a_full_disk_is_one_line_and_exit_1() {
         let err = String::from_utf8(out.stderr).unwrap();
         assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
         assert_eq!(err.lines().count(), 1, "{err}");
-        assert!(
-            err.starts_with("kamnf: cannot write the output: "),
-            "{err}"
-        );
+        assert!(err.starts_with("kamnf: cannot write the output: "), "{err}");
     }
 }
 
@@ -118,8 +121,19 @@ fn overflowing_inputs_are_errors_naming_them() {
     let e = assert_one_line_error(&["stability", "--Pe", "1.5", "--Se", "1e308"]);
     assert!(e.contains("S_e = 1e308"), "{e}");
     let e = assert_one_line_error(&[
-        "stability", "--I1", "3", "--I3", "1e308", "--l", "1.5", "--Se", "-1", "--Pe", "1e308",
-        "--format", "json",
+        "stability",
+        "--I1",
+        "3",
+        "--I3",
+        "1e308",
+        "--l",
+        "1.5",
+        "--Se",
+        "-1",
+        "--Pe",
+        "1e308",
+        "--format",
+        "json",
     ]);
     assert!(e.contains("P_e = 1e308"), "{e}");
     // the sweep stops at its first point out of range, 5e307
@@ -140,7 +154,10 @@ fn large_and_small_floats_print_in_scientific_notation() {
     assert!(out.contains("S_e = 1e-9"), "{out}");
     // values near 1 keep their fixed-point form
     let (_, out, _) = kamnf(&["stability", "--Pe", "1.5"]);
-    assert!(out.contains("F_p = 0.333333333333, F_q = -1.250000000000"), "{out}");
+    assert!(
+        out.contains("F_p = 0.333333333333, F_q = -1.250000000000"),
+        "{out}"
+    );
 }
 
 // ---- item 4: sizes that make a statement vacuous
@@ -155,7 +172,10 @@ fn vacuous_sizes_are_refused() {
         ("--spectrum-points", "100001"),
     ] {
         let e = assert_one_line_error(&["simulate", flag, n, "--fraction", "0.001"]);
-        assert!(e.contains(&format!("{flag} {n}")) && e.contains("use 4..="), "{e}");
+        assert!(
+            e.contains(&format!("{flag} {n}")) && e.contains("use 4..="),
+            "{e}"
+        );
     }
     let e = assert_one_line_error(&["simulate", "--samples", "1"]);
     assert!(e.contains("2..=1000000"), "{e}");
@@ -218,10 +238,12 @@ fn the_transition_zoom_spans_the_sign_change_with_one_colour() {
     let t = y_ticks(&svg, "zoom of the real parts, eps = 0.05");
     let (lo, hi) = t
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
     // the paper's -2e-6 ... 5e-6: below zero, above the largest positive real part's
     // order, and no wider than 1e-5
-    assert!(lo < 0.0 && lo >= -1e-5, "{t:?}");
+    assert!((-1e-5..0.0).contains(&lo), "{t:?}");
     assert!(hi >= 0.5 * gap_max && hi <= 1e-5, "{t:?}");
     assert_eq!(t, vec![4e-6, 2e-6, 0.0, -2e-6]);
     // the dots (the real parts) are one colour, named by one legend entry
@@ -268,7 +290,10 @@ fn a_bar_with_the_current_order_on_a_terminal() {
     };
     assert!(tty.contains("kamnf normal-form"), "{tty:?}");
     assert!(tty.contains("of H20"), "{tty:?}");
-    assert!(tty.contains("H12 of H20") || tty.contains("H20 of H20"), "{tty:?}");
+    assert!(
+        tty.contains("H12 of H20") || tty.contains("H20 of H20"),
+        "{tty:?}"
+    );
     let tty = on_a_terminal("periods --orders 4,20").unwrap();
     assert!(tty.contains("kamnf periods"), "{tty:?}");
 }
@@ -277,14 +302,19 @@ fn a_bar_with_the_current_order_on_a_terminal() {
 
 #[test]
 fn noise_in_r_is_marked_with_a_hint() {
-    let args = ["periods", "--f1", "3", "--f2", "1", "--mu", "1/2", "--orders", "4,6,8,10"];
+    let args = [
+        "periods", "--f1", "3", "--f2", "1", "--mu", "1/2", "--orders", "4,6,8,10",
+    ];
     let (code, out, _) = kamnf(&args);
     assert_eq!(code, 0);
     let row = out.lines().find(|l| l.starts_with("1e-4 ")).unwrap();
     assert!(row.contains("-0.401*") && row.contains("3.383*"), "{row}");
     let row = out.lines().find(|l| l.starts_with("8e-4 ")).unwrap();
     assert!(row.contains(" 4.000 ") && row.contains("2.010*"), "{row}");
-    assert!(out.contains("rounding noise") && out.contains("--precision dd"), "{out}");
+    assert!(
+        out.contains("rounding noise") && out.contains("--precision dd"),
+        "{out}"
+    );
     let mut j = args.to_vec();
     j.extend(["--format", "json"]);
     let (_, out, _) = kamnf(&j);
@@ -296,7 +326,10 @@ fn noise_in_r_is_marked_with_a_hint() {
     // the paper's data: nothing marked
     let (_, out, _) = kamnf(&["periods"]);
     assert!(!out.contains("noise"), "{out}");
-    let rows: Vec<&str> = out.lines().filter(|l| l.starts_with(['1', '2', '4', '8'])).collect();
+    let rows: Vec<&str> = out
+        .lines()
+        .filter(|l| l.starts_with(['1', '2', '4', '8']))
+        .collect();
     assert_eq!(rows.len(), 5, "{out}");
     assert!(rows.iter().all(|l| !l.contains('*')), "{out}");
 }
@@ -323,13 +356,7 @@ fn normal_form_points_are_checked_like_periods() {
         let e = assert_one_line_error(&["normal-form", "--at", at]);
         assert!(e.contains("need f1 > f2 > 0"), "{e}");
         let f: Vec<&str> = at.split(',').collect();
-        let p = assert_one_line_error(&[
-            "periods",
-            "--f1",
-            &f[0][3..],
-            "--f2",
-            &f[1][3..],
-        ]);
+        let p = assert_one_line_error(&["periods", "--f1", &f[0][3..], "--f2", &f[1][3..]]);
         assert!(p.contains("need f1 > f2 > 0"), "{p}");
     }
 }

@@ -7,16 +7,16 @@ use crate::Outcome;
 use kamnf_birkhoff::invariant_route::consolidate::{even_hamiltonian, symbolic_fast, to_param};
 use kamnf_birkhoff::invariant_route::reversible;
 use kamnf_birkhoff::invariant_route::route::w_vars;
-use kamnf_birkhoff::normal_form::Generators;
 use kamnf_birkhoff::invariant_route::route::{normal_form, paper_omegas, CONVENTION, MAX_ORDER};
 use kamnf_birkhoff::invariant_route::scalar::Params;
+use kamnf_birkhoff::normal_form::Generators;
 use kamnf_birkhoff::NormalForm;
 use kamnf_poly::mpoly::latex_name;
 use kamnf_poly::{CdPoly, MPoly, Param, Rat, Ring, Show, Style};
-use std::io::IsTerminal;
-use std::sync::atomic::{AtomicU32, Ordering};
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
+use std::io::IsTerminal;
+use std::sync::atomic::{AtomicU32, Ordering};
 
 #[derive(clap::Args, Clone, Debug)]
 #[command(
@@ -115,7 +115,7 @@ fn symbolic_counting(n: u32, on_order: impl Fn(u32)) -> Result<NormalForm<Param>
     let calls = AtomicU32::new(0);
     let (h, _) = reversible::normalize(&parts, |p| {
         let c = calls.fetch_add(1, Ordering::Relaxed);
-        if c % 2 == 0 {
+        if c.is_multiple_of(2) {
             on_order(2 + c / 2);
         }
         // (omega1 - omega2)/F = 4 G^2 = 4
@@ -157,11 +157,10 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
                 "kamnf normal-form: H{} with generating functions",
                 2 * a.order
             ));
-            let nf =
-                kamnf_birkhoff::invariant_route::consolidate::symbolic_fast_with_generators(
-                    a.order,
-                )
-                .map_err(|e| e.to_string())?;
+            let nf = kamnf_birkhoff::invariant_route::consolidate::symbolic_fast_with_generators(
+                a.order,
+            )
+            .map_err(|e| e.to_string())?;
             drop(bar);
             with_generators(&nf, None, a.format)
         }
@@ -173,10 +172,8 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         Some(s) => {
             let [f1, f2, mu] = parse_point(s)?;
             let p = Params::at(f1, f2, mu).map_err(|e| e.to_string())?;
-            let bar = Progress::spinner(&format!(
-                "kamnf normal-form: H{} at the point",
-                2 * a.order
-            ));
+            let bar =
+                Progress::spinner(&format!("kamnf normal-form: H{} at the point", 2 * a.order));
             let nf = normal_form(&p, a.order).map_err(|e| e.to_string())?;
             drop(bar);
             if a.generators {

@@ -126,7 +126,7 @@ fn config<R: Real>(a: &Args, orders: &[u32]) -> Result<Config<R>, String> {
     {
         return Err(format!(
             "--eps: every eps must be positive (got {})",
-            e.to_f64()
+            crate::output::num(e.to_f64())
         ));
     }
     Ok(Config {

@@ -6,6 +6,7 @@ use super::vehicle::VehicleArgs;
 use crate::output::{json, num, save_figure_both, DataFormat};
 use crate::progress::with_counter as with_progress;
 use crate::Outcome;
+use kamnf_kirchhoff::classify::Region;
 use kamnf_kirchhoff::dissipation::Dissipation;
 use kamnf_kirchhoff::experiments::{
     self as ex, grid, period, run_all, spectrum_sweep_with, stabustab_specs, transition_specs,
@@ -13,10 +14,9 @@ use kamnf_kirchhoff::experiments::{
 };
 use kamnf_kirchhoff::spectrum::critical;
 use kamnf_kirchhoff::Vehicle;
-use kamnf_kirchhoff::classify::Region;
 use kamnf_paper::numerics::{
-    interior_region, spectrum_statements, stabustab_statements, transition_statements,
-    Statement, Verdict,
+    interior_region, spectrum_statements, stabustab_statements, transition_statements, Statement,
+    Verdict,
 };
 use kamnf_plot::{Axis, Curve, Panel, Rule};
 use serde::Serialize;
@@ -108,19 +108,39 @@ pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// single run: dissipation eps, 0..=100
-    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true, requires = "pe")]
+    #[arg(
+        long,
+        default_value_t = 0.05,
+        allow_hyphen_values = true,
+        requires = "pe"
+    )]
     pub eps: f64,
     /// single run: initial q1 (q2 = p1 = p2 = 0)
-    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true, requires = "pe")]
+    #[arg(
+        long,
+        default_value_t = 0.05,
+        allow_hyphen_values = true,
+        requires = "pe"
+    )]
     pub q1: f64,
     /// single run: nu^a_1 (nu^a_2 = 0, nu^a_3 = P_e)
-    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true, requires = "pe")]
+    #[arg(
+        long,
+        default_value_t = 0.01,
+        allow_hyphen_values = true,
+        requires = "pe"
+    )]
     pub nu1: f64,
     /// dissipation field: dvf2 (R, as the paper says) or dvf1 (the unprojected -grad_p H/F_p)
     #[arg(long, value_enum, default_value_t = DissipationArg::Dvf2)]
     pub dissipation: DissipationArg,
     /// single run: length in periods 2 pi/omega
-    #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true, requires = "pe")]
+    #[arg(
+        long,
+        default_value_t = 1000.0,
+        allow_hyphen_values = true,
+        requires = "pe"
+    )]
     pub periods: f64,
     #[arg(long, value_enum, default_value_t = DataFormat::Text)]
     pub format: DataFormat,
@@ -396,8 +416,10 @@ fn single(a: &Args) -> Result<Outcome, String> {
 /// The regions (with the margin kamnf-paper uses) in which each statement needs a P_e value:
 /// the spectrum's statements about the EM-region (P_e > 0), the gap and beyond C2, the
 /// transition runs' about the EM-region and the gap.
-const SPECTRUM_REGIONS: (f64, &[Region]) =
-    (SPECTRUM_MARGIN, &[Region::Em, Region::Gap, Region::Unstable]);
+const SPECTRUM_REGIONS: (f64, &[Region]) = (
+    SPECTRUM_MARGIN,
+    &[Region::Em, Region::Gap, Region::Unstable],
+);
 const TRANSITION_REGIONS: (f64, &[Region]) = (TRANSITION_MARGIN, &[Region::Em, Region::Gap]);
 
 /// Whether `n` P_e values on 0..PE_MAX put one (P_e > 0) inside each region of `need`.
@@ -449,7 +471,9 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     let v = Vehicle::numparams();
     if let Some(t) = a.threads {
         if !(1..=THREADS_MAX).contains(&t) {
-            return Err(format!("--threads {t}: use 1..={THREADS_MAX} worker threads"));
+            return Err(format!(
+                "--threads {t}: use 1..={THREADS_MAX} worker threads"
+            ));
         }
     }
     let threads = a
@@ -468,8 +492,20 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         SHORT_TRANSITION_POINTS
     });
     if matches!(a.figure, Figure::All | Figure::Transition) {
-        sizes_decide(&v, "--spectrum-points", a.spectrum_points, 100_000, &SPECTRUM_REGIONS)?;
-        sizes_decide(&v, "--transition-points", n_trans, 10_000, &TRANSITION_REGIONS)?;
+        sizes_decide(
+            &v,
+            "--spectrum-points",
+            a.spectrum_points,
+            100_000,
+            &SPECTRUM_REGIONS,
+        )?;
+        sizes_decide(
+            &v,
+            "--transition-points",
+            n_trans,
+            10_000,
+            &TRANSITION_REGIONS,
+        )?;
     }
     let shortened = fraction < 1.0;
     let dissipation: Dissipation = a.dissipation.into();

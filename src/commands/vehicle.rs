@@ -33,7 +33,10 @@ impl VehicleArgs {
     pub fn vehicle(&self) -> Result<(Vehicle, f64), String> {
         let v = Vehicle::new(self.i1, self.i3, self.m1, self.m3, self.m, self.l, self.g)?;
         if !self.se.is_finite() {
-            return Err(format!("S_e = {} is not a finite number", self.se));
+            return Err(format!(
+                "S_e = {} is not a finite number",
+                crate::output::num(self.se)
+            ));
         }
         Ok((v, self.se))
     }
@@ -51,9 +54,17 @@ impl VehicleArgs {
         if self.is_numparams() {
             "eq. (numparams)".into()
         } else {
+            let n = crate::output::num;
             format!(
                 "I1 = {}, I3 = {}, M1 = {}, M3 = {}, m = {}, l = {}, g = {}, S_e = {}",
-                self.i1, self.i3, self.m1, self.m3, self.m, self.l, self.g, self.se
+                n(self.i1),
+                n(self.i3),
+                n(self.m1),
+                n(self.m3),
+                n(self.m),
+                n(self.l),
+                n(self.g),
+                n(self.se)
             )
         }
     }
