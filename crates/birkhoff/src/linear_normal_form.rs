@@ -626,7 +626,7 @@ fn refine<R: Real>(s: &[Vec<R>], seeds: &[Seed]) -> Result<(Vec<Vec<R>>, Vec<R>)
         let sc = R::one() / g.sqrt();
         for v in [&mut tq, &mut tp] {
             for e in v.iter_mut() {
-                *e = *e * sc;
+                *e *= sc;
             }
         }
         cols.push((tq, tp));

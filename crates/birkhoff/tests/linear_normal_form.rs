@@ -1,123 +1,14 @@
 //! The linear normal form against independent computations: symplectic conjugates of known
 //! diagonal forms, the closed-form frequencies of the Lagrange point L4, exact identities
-//! over Q, and a double-double working type written here.
+//! over Q, and the refinement in double-double.
 
 #![allow(clippy::needless_range_loop)] // (i, j) index matrices
 
 use kamnf_birkhoff::linear_normal_form::{
     characteristic_polynomial, linear_normal_form, linear_normal_form_exact, linear_normal_form_in,
-    LinearNormalFormError as E, LnfReal,
+    LinearNormalFormError as E,
 };
-use kamnf_poly::{Field, Rat, Ring};
-
-// ------------------------------------------------------------------------------------------
-// A minimal double-double (Dekker / Knuth error-free transformations), independent of the
-// library, to run the generic refinement in ~106 bits.
-
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct DD {
-    hi: f64,
-    lo: f64,
-}
-
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
-}
-
-fn quick_two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    (s, b - (s - a))
-}
-
-impl std::ops::Add for DD {
-    type Output = DD;
-    fn add(self, b: DD) -> DD {
-        let (s1, s2) = two_sum(self.hi, b.hi);
-        let (t1, t2) = two_sum(self.lo, b.lo);
-        let (s1, s2) = quick_two_sum(s1, s2 + t1);
-        let (hi, lo) = quick_two_sum(s1, s2 + t2);
-        DD { hi, lo }
-    }
-}
-impl std::ops::Neg for DD {
-    type Output = DD;
-    fn neg(self) -> DD {
-        DD {
-            hi: -self.hi,
-            lo: -self.lo,
-        }
-    }
-}
-impl std::ops::Sub for DD {
-    type Output = DD;
-    fn sub(self, b: DD) -> DD {
-        self + (-b)
-    }
-}
-impl std::ops::Mul for DD {
-    type Output = DD;
-    fn mul(self, b: DD) -> DD {
-        let p1 = self.hi * b.hi;
-        let p2 = self.hi.mul_add(b.hi, -p1) + (self.hi * b.lo + self.lo * b.hi);
-        let (hi, lo) = quick_two_sum(p1, p2);
-        DD { hi, lo }
-    }
-}
-impl std::ops::Div for DD {
-    type Output = DD;
-    fn div(self, b: DD) -> DD {
-        let q1 = self.hi / b.hi;
-        let r = self - b * DD::from_f64(q1);
-        let q2 = r.hi / b.hi;
-        let r = r - b * DD::from_f64(q2);
-        let q3 = r.hi / b.hi;
-        let (q1, q2) = quick_two_sum(q1, q2);
-        DD { hi: q1, lo: q2 } + DD::from_f64(q3)
-    }
-}
-impl PartialOrd for DD {
-    fn partial_cmp(&self, o: &DD) -> Option<std::cmp::Ordering> {
-        match self.hi.partial_cmp(&o.hi) {
-            Some(std::cmp::Ordering::Equal) => self.lo.partial_cmp(&o.lo),
-            c => c,
-        }
-    }
-}
-impl LnfReal for DD {
-    fn from_f64(x: f64) -> Self {
-        DD { hi: x, lo: 0.0 }
-    }
-    fn to_f64(self) -> f64 {
-        self.hi + self.lo
-    }
-    fn from_i64(n: i64) -> Self {
-        let hi = n as f64;
-        let lo = (n as i128 - hi as i128) as f64;
-        DD::from_f64(hi) + DD::from_f64(lo)
-    }
-    fn sqrt(self) -> Self {
-        if self.hi <= 0.0 {
-            return DD::from_f64(0.0);
-        }
-        // two Newton steps on 1/sqrt from the f64 value
-        let x = DD::from_f64(self.hi.sqrt());
-        let half = DD::from_f64(0.5);
-        let x = half * (x + self / x);
-        half * (x + self / x)
-    }
-    fn abs(self) -> Self {
-        if self.hi < 0.0 {
-            -self
-        } else {
-            self
-        }
-    }
-    fn epsilon() -> f64 {
-        2f64.powi(-106)
-    }
-}
+use kamnf_poly::{Field, Rat, Real, Ring, DD};
 
 // ------------------------------------------------------------------------------------------
 // Matrices and elementary symplectic maps.
@@ -302,7 +193,7 @@ fn symplectic_conjugates_of_diagonal_forms_are_recovered() {
 // H2 = (px^2 + py^2)/2 + y px - x py + x^2/8 - 5 y^2/8 - k x y, k = 3 sqrt(3) (1 - 2 mu)/4
 // (Szebehely, *Theory of Orbits*, ch. 5; Meyer, Hall & Offin, section 4.8).
 
-fn l4_hessian<R: LnfReal>(mu: R) -> Vec<Vec<R>> {
+fn l4_hessian<R: Real>(mu: R) -> Vec<Vec<R>> {
     let f = |x: f64| R::from_f64(x);
     let k = f(3.0) * R::from_i64(3).sqrt() * (f(1.0) - f(2.0) * mu) / f(4.0);
     let z = f(0.0);
@@ -315,7 +206,7 @@ fn l4_hessian<R: LnfReal>(mu: R) -> Vec<Vec<R>> {
 }
 
 /// `w^2 = (1 ± sqrt(1 - 27 mu (1 - mu)))/2`, the larger first.
-fn l4_frequencies<R: LnfReal>(mu: R) -> [R; 2] {
+fn l4_frequencies<R: Real>(mu: R) -> [R; 2] {
     let one = R::one();
     let half = R::from_f64(0.5);
     let d = (one - R::from_f64(27.0) * mu * (one - mu)).sqrt();
