@@ -126,7 +126,8 @@ fn main() -> ExitCode {
             }
         }
         Err(msg) => {
-            eprintln!("kamnf: {msg}");
+            // one line, whatever the message quotes of the input
+            eprintln!("kamnf: {}", msg.replace(['\n', '\r'], " "));
             // a file that could not be written is a failure, not bad input
             ExitCode::from(if output::write_failed() { 1 } else { 2 })
         }

@@ -247,11 +247,11 @@ fn bad_input_is_one_line_and_exit_2() {
         (&["birkhoff", "--hamiltonian", ""], "unexpected end"),
         (
             &["birkhoff", "--hamiltonian", "q1^2 + p1^2 + x^2"],
-            "unknown variable 'x'",
+            "the Hamiltonian uses x, which is neither a variable",
         ),
         (
             &["birkhoff", "--hamiltonian", "q1^2/(1 + q2)"],
-            "not a polynomial",
+            "has a zero eigenvalue",
         ),
         (
             &["birkhoff", "--hamiltonian", "q1^-2"],
@@ -276,26 +276,6 @@ fn bad_input_is_one_line_and_exit_2() {
                 "q1^2 + p1^2 + q2^2 + p2^2 + 2*p2",
             ],
             "linear part 2*p2: 0 is not an equilibrium",
-        ),
-        (
-            &[
-                "birkhoff",
-                "--hamiltonian",
-                "q1^2 + p1^2 + q2^2 + p2^2 + q1*q2",
-            ],
-            "has the term q1*q2",
-        ),
-        (
-            &["birkhoff", "--hamiltonian", "q1^2 + 2*p1^2 + q2^2 + p2^2"],
-            "different coefficients of q1^2 (1) and p1^2 (2)",
-        ),
-        (
-            &[
-                "birkhoff",
-                "--hamiltonian",
-                "q1^2 + p1^2 - q2^2 - p2^2 + q1*p1",
-            ],
-            "must be a1*(q1^2 + p1^2)/2 + a2*(q2^2 + p2^2)/2",
         ),
         (
             &["birkhoff", "--hamiltonian", "q1^2 + p1^2 + q2^4"],

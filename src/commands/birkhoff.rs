@@ -37,6 +37,17 @@ pub struct Args {
     pub order: u32,
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
+    /// A problem file (TOML: pairs, parameters, hamiltonian, equilibrium; see examples/):
+    /// any smooth Hamiltonian at an equilibrium, any number of degrees of freedom.
+    #[arg(long, value_name = "FILE")]
+    pub problem: Option<std::path::PathBuf>,
+    /// Parameter values, NAME=VALUE,... (exact expressions: mu=1/100, mu=0.0109).
+    #[arg(long, value_name = "NAME=VALUE,...")]
+    pub set: Option<String>,
+    /// Arithmetic: exact (over Q; refused if the data are not rational), f64 or dd
+    /// (double-double). Default: exact where the data allow, else dd.
+    #[arg(long, value_enum)]
+    pub precision: Option<super::problem::PrecisionArg>,
 }
 
 const HELP: &str = "\
@@ -126,6 +137,27 @@ impl Run {
 }
 
 pub fn run(a: &Args) -> Result<Outcome, String> {
+    // the exact 2-DOF polynomial route below, with its LaTeX form, where it applies; the
+    // general pipeline for everything else
+    let general = a.problem.is_some()
+        || a.set.is_some()
+        || a.precision.is_some()
+        || a.hamiltonian.as_deref().is_some_and(|h| {
+            // outside the exact polynomial 2-DOF route: a function that is not a polynomial,
+            // a quadratic part that is not diagonal, more pairs or parameters
+            matches!(
+                UserHamiltonian::parse(h, a.order),
+                Err(UserError::NotPolynomial(_)) | Err(UserError::Quadratic(_))
+            ) || matches!(UserHamiltonian::parse(h, a.order), Err(UserError::Parse(m)) if m.contains("unknown variable"))
+        });
+    if general {
+        let p = super::problem::problem(
+            a.problem.as_deref(),
+            a.hamiltonian.as_deref(),
+            a.set.as_deref(),
+        )?;
+        return super::problem::run(&p, a.order, a.precision, a.format);
+    }
     let expr = a.hamiltonian.as_deref().ok_or(
         "--hamiltonian EXPR is required, e.g. kamnf birkhoff --hamiltonian \"(q1^2+p1^2)/2 - (q2^2+p2^2)/2 + q1^4\"",
     )?;

@@ -5,6 +5,7 @@ pub mod check;
 pub mod errata;
 pub mod normal_form;
 pub mod periods;
+pub mod problem;
 pub mod report;
 pub mod simulate;
 pub mod stability;

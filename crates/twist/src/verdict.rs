@@ -41,7 +41,7 @@
 use crate::determinants::Determinant;
 use kamnf_birkhoff::user_hamiltonian::Resonance;
 use kamnf_birkhoff::NormalForm;
-use kamnf_poly::{Rat, Ring};
+use kamnf_poly::{Rat, Ring, ToF64};
 
 /// The theorem a verdict uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -71,6 +71,118 @@ impl Theorem {
             Theorem::Arnold => "arnold",
             Theorem::ArnoldMoser => "arnold-moser",
         }
+    }
+}
+
+/// A floating twist determinant: its value, and whether it is distinguishable from 0 at the
+/// normal form's certified accuracy.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FloatTwist {
+    pub index: u32,
+    pub value: f64,
+    /// `sum |c_e| |omega2|^e1 |omega1|^e2` over the terms of H_2k: every error in the value is
+    /// at most the coefficients' relative error times this.
+    pub magnitude: f64,
+    pub nonzero: bool,
+}
+
+/// `D_4, ..., D_2N` of a floating 2-DOF normal form whose coefficients carry `digits` correct
+/// significant digits (relative to the largest coefficient of each part): `D_2k` counts as
+/// non-zero only when `|D_2k|` exceeds `10^-digits` times its magnitude (a hundredfold margin
+/// is added, so that a determinant at the accuracy floor is never called non-zero).
+pub fn float_twists<R: Ring + ToF64>(
+    nf: &NormalForm<R>,
+    digits: f64,
+) -> crate::error::Result<Vec<FloatTwist>> {
+    let dets = crate::determinants::determinants(nf)?;
+    let (w1, w2) = (nf.omega[0].to_f64().abs(), nf.omega[1].to_f64().abs());
+    Ok(dets
+        .iter()
+        .zip(nf.h.iter().skip(2))
+        .map(|(d, h)| {
+            let largest = h
+                .terms()
+                .map(|(_, c)| c.to_f64().abs())
+                .fold(0.0f64, f64::max);
+            let magnitude = largest
+                * h.terms()
+                    .map(|(e, _)| w2.powi(e[0] as i32) * w1.powi(e[1] as i32))
+                    .sum::<f64>();
+            let value = d.d.to_f64();
+            FloatTwist {
+                index: d.index,
+                value,
+                magnitude,
+                nonzero: value.abs() > 100.0 * 10f64.powf(-digits) * magnitude,
+            }
+        })
+        .collect())
+}
+
+/// [`verdict`] for a floating 2-DOF normal form, with the determinants of [`float_twists`];
+/// `resonance` says why the normal form through the decisive degree exists (the smallest
+/// divisor met).
+pub fn verdict_float<R: Ring + ToF64>(
+    nf: &NormalForm<R>,
+    dets: &[FloatTwist],
+    digits: f64,
+    resonance: &str,
+) -> Verdict {
+    let (o1, o2) = (nf.omega[0].to_f64(), nf.omega[1].to_f64());
+    if (o1 > 0.0) == (o2 > 0.0) {
+        let kind = if o1 > 0.0 { "minimum" } else { "maximum" };
+        return Verdict {
+            status: Status::Stable,
+            theorem: Some(Theorem::Dirichlet),
+            uses_normal_form: false,
+            statement: format!(
+                "Lyapunov stable by {}: omega1 = {o1:e} and omega2 = {o2:e} have the same sign, so the quadratic part is definite, 0 is a strict local {kind} of H and the energy is a Lyapunov function; no KAM argument is needed",
+                Theorem::Dirichlet.name()
+            ),
+        };
+    }
+    let Some(first) = dets.iter().position(|d| d.nonzero) else {
+        return Verdict {
+            status: Status::Undecided,
+            theorem: None,
+            uses_normal_form: true,
+            statement: format!(
+                "undecided to order {}: omega1*omega2 < 0 and no twist determinant is distinguishable from 0 at {digits:.1} digits{}",
+                2 * nf.order,
+                if dets.is_empty() { " (none is computed at order 1)" } else { "" }
+            ),
+        };
+    };
+    let d = &dets[first];
+    let theorem = if d.index == 4 {
+        Theorem::Arnold
+    } else {
+        Theorem::ArnoldMoser
+    };
+    let vanishing = if first == 0 {
+        String::new()
+    } else {
+        format!(
+            "{} vanish to the accuracy and ",
+            dets[..first]
+                .iter()
+                .map(|d| format!("D{}", d.index))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    };
+    Verdict {
+        status: Status::Stable,
+        theorem: Some(theorem),
+        uses_normal_form: true,
+        statement: format!(
+            "Lyapunov stable by {}: omega1*omega2 < 0, the normal form through H{} is a function of I1, I2 ({resonance}), and {vanishing}D{} = {:e} != 0 (its error bound at {digits:.1} digits is {:.1e})",
+            theorem.name(),
+            d.index,
+            d.index,
+            d.value,
+            10f64.powf(-digits) * d.magnitude
+        ),
     }
 }
 

@@ -1,0 +1,464 @@
+//! `kamnf birkhoff --problem FILE` (and `--hamiltonian EXPR` beyond the exact 2-DOF polynomial
+//! case): a researcher's own system through `kamnf_birkhoff::solve`, the verdict through
+//! `kamnf_twist::verdict`; this file reads the arguments and prints.
+
+use crate::output::{json, Format};
+use crate::Outcome;
+use kamnf_birkhoff::problem::Problem;
+use kamnf_birkhoff::solve::{exact, float_dd, float_f64, Number, Precision, Solution, SolveError};
+use kamnf_poly::{MPoly, Rat, Real, DD};
+use kamnf_twist::determinants::determinants;
+use kamnf_twist::verdict::{float_twists, verdict, verdict_float, verdict_n, verdict_n_float};
+use serde_json::{json as j, Map, Value};
+
+/// The convention every output of this route states.
+pub const CONVENTION: &str = "Canonical pairs (q_j, p_j) as the problem names them (dq/dt = dH/dp, dp/dt = -dH/dq); \
+the linear normal form z = z0 + T Z is computed (T symplectic; exactly, T may be symplectic up to a rational \
+multiplier c_j per pair, and then I_j = c_j (Q_j^2+P_j^2)/2); H2 = sum_j omega_j I_j in the true actions I_j, \
+omega_j signed by the Krein sign; H_2k homogeneous of degree k in the I_j; for 2 degrees of freedom \
+D_2k = H_2k(I1 = -omega2, I2 = omega1).";
+
+/// `--precision`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PrecisionArg {
+    Exact,
+    F64,
+    Dd,
+}
+
+/// Reads the problem: the file, or the bare Hamiltonian, then `--set`.
+pub fn problem(
+    file: Option<&std::path::Path>,
+    hamiltonian: Option<&str>,
+    set: Option<&str>,
+) -> Result<Problem, String> {
+    let mut p = match (file, hamiltonian) {
+        (Some(_), Some(_)) => {
+            return Err("give --problem FILE or --hamiltonian EXPR, not both".into())
+        }
+        (Some(f), None) => {
+            let text = std::fs::read_to_string(f)
+                .map_err(|e| format!("--problem {}: {e}", f.display()))?;
+            Problem::from_toml(&text).map_err(|e| format!("{}: {e}", f.display()))?
+        }
+        (None, Some(h)) => {
+            Problem::from_hamiltonian(h).map_err(|e| format!("--hamiltonian: {e}"))?
+        }
+        (None, None) => {
+            return Err(
+                "--problem FILE or --hamiltonian EXPR is required (see kamnf birkhoff --help)"
+                    .into(),
+            )
+        }
+    };
+    if let Some(s) = set {
+        p.set(s).map_err(|e| e.to_string())?;
+    }
+    p.check_expression_names().map_err(|e| e.to_string())?;
+    Ok(p)
+}
+
+/// Runs the pipeline in the precision asked for (default: exact where the data allow, else
+/// double-double) and prints.
+pub fn run(
+    p: &Problem,
+    order: u32,
+    precision: Option<PrecisionArg>,
+    format: Format,
+) -> Result<Outcome, String> {
+    let fail = |e: SolveError| match e {
+        SolveError::Engine(m) => Ok(Outcome {
+            text: format!("✗ {m}\n"),
+            ok: false,
+        }),
+        e => Err(e.to_string()),
+    };
+    match precision {
+        Some(PrecisionArg::Exact) | None => match exact(p, order) {
+            Ok(s) => print(p, &s, format, None),
+            Err(Some(e)) => fail(e),
+            Err(None) if precision.is_some() => Err(
+                "the data are not all rational (an irrational parameter, equilibrium, function value or frequency): use --precision dd or f64"
+                    .into(),
+            ),
+            Err(None) => match float_dd(p, order) {
+                Ok(s) => print(
+                    p,
+                    &s,
+                    format,
+                    Some("the data are not all rational, so double-double was used"),
+                ),
+                Err(e) => fail(e),
+            },
+        },
+        Some(PrecisionArg::F64) => match float_f64(p, order) {
+            Ok(s) => print(p, &s, format, None),
+            Err(e) => fail(e),
+        },
+        Some(PrecisionArg::Dd) => match float_dd(p, order) {
+            Ok(s) => print(p, &s, format, None),
+            Err(e) => fail(e),
+        },
+    }
+}
+
+/// A coefficient as printed: exact values as a CAS reads them, floating ones with every digit
+/// the type carries.
+trait Print: Number {
+    fn print(&self) -> String;
+}
+impl Print for Rat {
+    fn print(&self) -> String {
+        self.to_string()
+    }
+}
+impl Print for f64 {
+    fn print(&self) -> String {
+        format!("{self:e}")
+    }
+}
+impl Print for DD {
+    fn print(&self) -> String {
+        kamnf_poly::real::to_sci(*self, <DD as Real>::DIGITS)
+    }
+}
+
+fn poly_text<K: Print>(p: &MPoly<K>) -> String {
+    if p.is_zero() {
+        return "0".into();
+    }
+    let names = p.vars().names().to_vec();
+    p.terms()
+        .map(|(e, c)| {
+            let mono: Vec<String> = e
+                .iter()
+                .zip(&names)
+                .filter(|(k, _)| **k > 0)
+                .map(|(k, n)| {
+                    if *k == 1 {
+                        n.clone()
+                    } else {
+                        format!("{n}^{k}")
+                    }
+                })
+                .collect();
+            if mono.is_empty() {
+                c.print()
+            } else {
+                format!("{}*{}", c.print(), mono.join("*"))
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" + ")
+        .replace("+ -", "- ")
+}
+
+/// The verdict and the determinants, as text lines and JSON.
+struct Decided {
+    lines: Vec<String>,
+    json: Map<String, Value>,
+    stable_mark: &'static str,
+}
+
+fn decide_exact(s: &Solution<Rat>) -> Result<Decided, String> {
+    let n = s.nf.degrees_of_freedom();
+    let mut lines = Vec::new();
+    let mut out = Map::new();
+    if n == 2 {
+        let dets = determinants(&s.nf).map_err(|e| e.to_string())?;
+        let mut d = Map::new();
+        for x in &dets {
+            lines.push(format!("D{} = {}", x.index, x.d));
+            d.insert(x.index.to_string(), Value::String(x.d.to_string()));
+        }
+        out.insert("D".into(), Value::Object(d));
+        let v = verdict(&s.nf, &dets);
+        out.insert(
+            "verdict".into(),
+            j!({"status": status(v.status == kamnf_twist::verdict::Status::Stable),
+                "theorem": v.theorem.map(|t| t.id()), "statement": v.statement}),
+        );
+        let mark = if v.status == kamnf_twist::verdict::Status::Stable {
+            "✓"
+        } else {
+            "?"
+        };
+        lines.push(String::new());
+        lines.push(format!("{mark} {}", v.statement));
+        Ok(Decided {
+            lines,
+            json: out,
+            stable_mark: mark,
+        })
+    } else {
+        let v = verdict_n(&s.nf).map_err(|e| e.to_string())?;
+        n_lines(&mut lines, &mut out, &v);
+        Ok(Decided {
+            lines,
+            json: out,
+            stable_mark: "",
+        })
+    }
+}
+
+fn n_lines(
+    lines: &mut Vec<String>,
+    out: &mut Map<String, Value>,
+    v: &kamnf_twist::verdict::VerdictN,
+) {
+    if let Some(k) = &v.kolmogorov {
+        lines.push(format!("kolmogorov = {k}"));
+        out.insert("kolmogorov".into(), Value::String(k.clone()));
+    }
+    if let Some(i) = &v.isoenergetic {
+        lines.push(format!("isoenergetic = {i}"));
+        out.insert("isoenergetic".into(), Value::String(i.clone()));
+    }
+    let st = match v.conclusion {
+        kamnf_twist::verdict::Conclusion::Stable => "stable",
+        kamnf_twist::verdict::Conclusion::InvariantTori => "invariant-tori",
+        kamnf_twist::verdict::Conclusion::Undecided => "undecided",
+    };
+    out.insert(
+        "verdict".into(),
+        j!({"status": st, "theorem": v.theorem.map(|t| t.id()), "statement": v.statement}),
+    );
+    lines.push(String::new());
+    lines.push(format!(
+        "{} {}",
+        if st == "undecided" { "?" } else { "✓" },
+        v.statement
+    ));
+}
+
+fn status(stable: bool) -> &'static str {
+    if stable {
+        "stable"
+    } else {
+        "undecided"
+    }
+}
+
+fn decide_float<K: Print>(s: &Solution<K>) -> Result<Decided, String> {
+    let n = s.nf.degrees_of_freedom();
+    let digits = s.digits.unwrap_or(0.0);
+    let mut lines = Vec::new();
+    let mut out = Map::new();
+    if n == 2 {
+        let dets = float_twists(&s.nf, digits).map_err(|e| e.to_string())?;
+        let mut d = Map::new();
+        for x in &dets {
+            lines.push(format!(
+                "D{} = {:e}{}",
+                x.index,
+                x.value,
+                if x.nonzero {
+                    ""
+                } else {
+                    "  (not distinguishable from 0 at this accuracy)"
+                }
+            ));
+            d.insert(x.index.to_string(), Value::String(format!("{:e}", x.value)));
+        }
+        out.insert("D".into(), Value::Object(d));
+        let why = match &s.smallest_divisor {
+            Some((v, k, deg)) => format!(
+                "no resonant term through degree {}: the smallest divisor |k.omega| = {v:.3e} at k = {k:?}, degree {deg}",
+                2 * s.nf.order
+            ),
+            None => "no small divisor".into(),
+        };
+        let v = verdict_float(&s.nf, &dets, digits, &why);
+        let stable = v.status == kamnf_twist::verdict::Status::Stable;
+        out.insert(
+            "verdict".into(),
+            j!({"status": status(stable), "theorem": v.theorem.map(|t| t.id()), "statement": v.statement}),
+        );
+        lines.push(String::new());
+        lines.push(format!(
+            "{} {}",
+            if stable { "✓" } else { "?" },
+            v.statement
+        ));
+        Ok(Decided {
+            lines,
+            json: out,
+            stable_mark: "",
+        })
+    } else {
+        let rel = 10f64.powf(-digits);
+        let u = match s.precision {
+            Precision::DD => <DD as Real>::UNIT_ROUNDOFF,
+            _ => f64::EPSILON / 2.0,
+        };
+        let v = verdict_n_float(&s.nf, rel, u).map_err(|e| e.to_string())?;
+        n_lines(&mut lines, &mut out, &v);
+        Ok(Decided {
+            lines,
+            json: out,
+            stable_mark: "",
+        })
+    }
+}
+
+trait Decide: Print + Sized {
+    fn decide(s: &Solution<Self>) -> Result<Decided, String>;
+}
+impl Decide for Rat {
+    fn decide(s: &Solution<Rat>) -> Result<Decided, String> {
+        decide_exact(s)
+    }
+}
+impl Decide for f64 {
+    fn decide(s: &Solution<f64>) -> Result<Decided, String> {
+        decide_float(s)
+    }
+}
+impl Decide for DD {
+    fn decide(s: &Solution<DD>) -> Result<Decided, String> {
+        decide_float(s)
+    }
+}
+
+fn print<K: Decide>(
+    p: &Problem,
+    s: &Solution<K>,
+    format: Format,
+    note: Option<&str>,
+) -> Result<Outcome, String> {
+    if let Some(b) = &s.blocked {
+        return Err(format!(
+            "a resonant term (exponents {:?} in x_j = Q_j + i P_j, y_j = Q_j - i P_j; k = {:?}, |k.omega| = {:.3e}) appears at degree {}: no Birkhoff normal form exists past it; the largest possible order is --order {} (resonant normal forms are not built yet)",
+            b.exponents,
+            b.k,
+            b.divisor_abs,
+            b.degree,
+            (b.degree - 1) / 2
+        ));
+    }
+    let decided = K::decide(s)?;
+    let pairs: Vec<String> = p
+        .pairs
+        .iter()
+        .map(|(q, pp)| format!("({q}, {pp})"))
+        .collect();
+    let params: Vec<String> = p
+        .parameters
+        .iter()
+        .map(|(n, v)| format!("{n} = {v}"))
+        .collect();
+    let digits_text = match s.digits {
+        None => "exact".to_string(),
+        Some(d) => format!(
+            "{}, {d:.1} correct significant digits: {}",
+            s.precision.name(),
+            s.check
+        ),
+    };
+    match format {
+        Format::Json => {
+            let mut h = Map::new();
+            for (k, part) in s.nf.h.iter().enumerate().skip(1) {
+                let terms: Vec<Value> = part
+                    .terms()
+                    .map(|(e, c)| j!({"I": e, "coeff": c.print()}))
+                    .collect();
+                h.insert((2 * k).to_string(), Value::Array(terms));
+            }
+            let mut v = j!({
+                "problem": p.name,
+                "pairs": p.pairs.iter().map(|(q, pp)| vec![q.clone(), pp.clone()]).collect::<Vec<_>>(),
+                "parameters": p.parameters.iter().map(|(n, v)| (n.clone(), Value::String(v.clone()))).collect::<Map<_, _>>(),
+                "order": s.nf.order,
+                "precision": s.precision.name(),
+                "digits": s.digits.map(|d| (d * 10.0).floor() / 10.0),
+                "check": if s.digits.is_none() { "certificate" } else { "second route" },
+                "check_statement": s.check,
+                "convention": CONVENTION,
+                "omega": s.nf.omega.iter().map(|w| w.print()).collect::<Vec<_>>(),
+                "krein": s.krein,
+                "multipliers": s.multipliers.iter().map(|c| c.print()).collect::<Vec<_>>(),
+                "problem_order": s.problem_order,
+                "linear_residuals": {"symplectic": s.linear_residuals.0, "diagonal": s.linear_residuals.1},
+                "gradient": s.gradient,
+                "smallest_divisor": s.smallest_divisor.as_ref().map(|(v, k, d)| j!({"value": v, "k": k, "degree": d})),
+                "H": h,
+            });
+            if let (Some(note), Value::Object(m)) = (note, &mut v) {
+                m.insert("note".into(), Value::String(note.into()));
+            }
+            if let Value::Object(m) = &mut v {
+                m.extend(decided.json);
+            }
+            Ok(Outcome {
+                text: json(&v),
+                ok: true,
+            })
+        }
+        Format::Text | Format::Latex => {
+            if format == Format::Latex {
+                return Err("--format latex is available with --hamiltonian for exact 2-DOF polynomials; use text or json for problem files".into());
+            }
+            let mut out = format!(
+                "Birkhoff normal form through H{} of {}\npairs: {}{}\n",
+                2 * s.nf.order,
+                p.name,
+                pairs.join(", "),
+                if params.is_empty() {
+                    String::new()
+                } else {
+                    format!("; parameters: {}", params.join(", "))
+                }
+            );
+            if let Some(n) = note {
+                out.push_str(&format!("note: {n}\n"));
+            }
+            out.push_str(&format!("precision: {digits_text}\n"));
+            out.push_str(&format!("Convention: {CONVENTION}\n"));
+            let krein: Vec<String> = s
+                .krein
+                .iter()
+                .map(|k| if *k > 0 { "+".into() } else { "-".into() })
+                .collect();
+            out.push_str(&format!(
+                "linear normal form: omega = [{}], Krein signs [{}]{}{}\n",
+                s.nf.omega.iter().map(|w| w.print()).collect::<Vec<_>>().join(", "),
+                krein.join(", "),
+                if s.problem_order { "; the problem's pairs kept in order" } else { "" },
+                if s.digits.is_some() {
+                    format!(
+                        "; residuals: symplectic {:.1e}, diagonal {:.1e}; gradient at the equilibrium {:.1e}",
+                        s.linear_residuals.0, s.linear_residuals.1, s.gradient
+                    )
+                } else if s.multipliers.iter().any(|c| c.to_f64() != 1.0) {
+                    format!(
+                        "; multipliers c = [{}]",
+                        s.multipliers.iter().map(|c| c.print()).collect::<Vec<_>>().join(", ")
+                    )
+                } else {
+                    String::new()
+                }
+            ));
+            if let Some((v, k, d)) = &s.smallest_divisor {
+                out.push_str(&format!(
+                    "smallest divisor: |k.omega| = {v:.3e} at k = {k:?} (degree {d})\n"
+                ));
+            }
+            for (k, part) in s.nf.h.iter().enumerate().skip(1) {
+                out.push_str(&format!("H{} = {}\n", 2 * k, poly_text(part)));
+            }
+            for l in &decided.lines {
+                out.push_str(l);
+                out.push('\n');
+            }
+            let _ = decided.stable_mark;
+            if s.digits.is_none() {
+                out.push_str(&format!("✓ certificate: {}\n", s.check));
+            }
+            Ok(Outcome {
+                text: out,
+                ok: true,
+            })
+        }
+    }
+}
