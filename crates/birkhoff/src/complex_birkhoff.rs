@@ -458,6 +458,9 @@ fn normalize_core<C: ComplexField>(
                     }
                     g.push((e, c.mul(&li).neg()))
                 }
+                // in floating point a resonant monomial whose coefficient is rounding noise
+                // (zero in exact arithmetic, e.g. by a symmetry) is dropped, not a resonance
+                None if u > 0.0 && c.negligible(&before) => {}
                 None => {
                     blocked = Some(ResonantTerm {
                         degree: d as u32,

@@ -473,6 +473,11 @@ pub fn float_f64(p: &Problem, order: u32) -> Result<Solution<f64>, SolveError> {
     Ok(a)
 }
 
+/// The most digits the double-double check certifies: two digits below double-double's 32,
+/// since the two runs it compares start from the same double-double data (a test compares the
+/// claim with exact results).
+pub const DD_CHECK_CAP: f64 = 30.0;
+
 /// The floating route in double-double, its digits from a second double-double run in a
 /// rotated normalising basis (each pair turned by a different angle: the normal form is the
 /// same in exact arithmetic, the rounding errors are not).
@@ -482,7 +487,9 @@ pub fn float_dd(p: &Problem, order: u32) -> Result<Solution<DD>, SolveError> {
         .map(|j| Rat::new((j as i64 + 2).into(), (2 * j as i64 + 7).into()).expect("j + 7 > 0"))
         .collect();
     let (b, _) = float_run::<DD, Complex<DD>>(p, order, &phase)?;
-    let d = agreement(&a.nf, &b.nf).min(<DD as Real>::DIGITS as f64);
+    // both runs share the rounding of the problem's data to double-double, which the check
+    // cannot see: it resolves at most DD_CHECK_CAP digits
+    let d = agreement(&a.nf, &b.nf).min(DD_CHECK_CAP);
     a.digits = Some(d);
     a.check = format!(
         "a second double-double run in a rotated normalising basis agrees to {d:.1} significant digits (of the largest coefficient of each part)"
