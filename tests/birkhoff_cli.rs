@@ -255,7 +255,7 @@ fn bad_input_is_one_line_and_exit_2() {
         ),
         (
             &["birkhoff", "--hamiltonian", "q1^-2"],
-            "non-negative integer exponent",
+            "is 0 at the expansion point",
         ),
         (
             &["birkhoff", "--hamiltonian", "q1^2/(2 - 2)"],

@@ -48,6 +48,16 @@ pub struct Args {
     /// (double-double). Default: exact where the data allow, else dd.
     #[arg(long, value_enum)]
     pub precision: Option<super::problem::PrecisionArg>,
+    /// Every value of a parameter where a twist determinant changes sign, e.g. `--root D4
+    /// --in mu=0:0.03` (2 degrees of freedom; refined in double-double).
+    #[arg(long, value_name = "D2k", requires = "within")]
+    pub root: Option<String>,
+    /// The interval of `--root`: NAME=A:B.
+    #[arg(long = "in", value_name = "NAME=A:B", requires = "root")]
+    pub within: Option<String>,
+    /// Tabulate the frequencies, twist determinants and resonances over NAME=A:B:N.
+    #[arg(long, value_name = "NAME=A:B:N", conflicts_with = "root")]
+    pub scan: Option<String>,
 }
 
 const HELP: &str = "\
@@ -140,6 +150,8 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     // the exact 2-DOF polynomial route below, with its LaTeX form, where it applies; the
     // general pipeline for everything else
     let general = a.problem.is_some()
+        || a.root.is_some()
+        || a.scan.is_some()
         || a.set.is_some()
         || a.precision.is_some()
         || a.hamiltonian.as_deref().is_some_and(|h| {
@@ -148,7 +160,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             matches!(
                 UserHamiltonian::parse(h, a.order),
                 Err(UserError::NotPolynomial(_)) | Err(UserError::Quadratic(_))
-            ) || matches!(UserHamiltonian::parse(h, a.order), Err(UserError::Parse(m)) if m.contains("unknown variable"))
+            ) || matches!(UserHamiltonian::parse(h, a.order), Err(UserError::Parse(m)) if m.contains("unknown variable") || m.contains("unknown function") || m.contains("exponent"))
         });
     if general {
         let p = super::problem::problem(
@@ -156,6 +168,12 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             a.hamiltonian.as_deref(),
             a.set.as_deref(),
         )?;
+        if let (Some(d), Some(range)) = (&a.root, &a.within) {
+            return super::problem::root(&p, d, range, a.format);
+        }
+        if let Some(range) = &a.scan {
+            return super::problem::scan(&p, range, a.order, a.format);
+        }
         return super::problem::run(&p, a.order, a.precision, a.format);
     }
     let expr = a.hamiltonian.as_deref().ok_or(

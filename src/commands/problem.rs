@@ -462,3 +462,156 @@ fn print<K: Decide>(
         }
     }
 }
+
+/// `NAME=A:B` or `NAME=A:B:N`: the name, the exact ends, and N if given.
+fn range(
+    flag: &str,
+    s: &str,
+    with_points: bool,
+) -> Result<(String, Rat, Rat, Option<usize>), String> {
+    let bad = || {
+        format!(
+            "--{flag} {s}: expected NAME=A:B{}",
+            if with_points { ":N" } else { "" }
+        )
+    };
+    let (name, rest) = s.split_once('=').ok_or_else(bad)?;
+    let parts: Vec<&str> = rest.split(':').collect();
+    let want = if with_points { 3 } else { 2 };
+    if parts.len() != want {
+        return Err(bad());
+    }
+    let num = |t: &str| -> Result<Rat, String> {
+        let e =
+            kamnf_poly::expr::Expr::parse(t.trim()).map_err(|e| format!("--{flag}: {t}: {e}"))?;
+        let none = kamnf_poly::Vars::new::<&str>(&[]).map_err(|e| e.to_string())?;
+        kamnf_poly::taylor::expand(&e, &none, &[], None, 0)
+            .map(|p| p.coeff(&[]))
+            .map_err(|e| format!("--{flag}: {t}: {e}"))
+    };
+    let (a, b) = (num(parts[0])?, num(parts[1])?);
+    let n = if with_points {
+        Some(
+            parts[2]
+                .trim()
+                .parse::<usize>()
+                .map_err(|_| format!("--{flag}: {} is not a number of points", parts[2]))?,
+        )
+    } else {
+        None
+    };
+    Ok((name.trim().to_string(), a, b, n))
+}
+
+/// `--root D2k --in NAME=A:B`.
+pub fn root(p: &Problem, d: &str, within: &str, format: Format) -> Result<Outcome, String> {
+    let index: u32 = d
+        .strip_prefix('D')
+        .and_then(|k| k.parse().ok())
+        .filter(|k: &u32| *k >= 4 && k.is_multiple_of(2))
+        .ok_or_else(|| format!("--root {d}: expected a twist determinant D4, D6, ..."))?;
+    let (name, a, b, _) = range("in", within, false)?;
+    let roots = kamnf_twist::scan::roots(p, index, &name, &a, &b, 16).map_err(|e| e.to_string())?;
+    let shown = |r: &kamnf_twist::scan::Root| {
+        kamnf_poly::real::to_sci(r.value, (r.digits.floor() as usize).max(1))
+    };
+    match format {
+        Format::Json => {
+            let list: Vec<Value> = roots
+                .iter()
+                .map(|r| j!({"value": shown(r), "digits": r.digits.floor() as u32}))
+                .collect();
+            Ok(Outcome {
+                text: json(&j!({"determinant": d, "param": name, "roots": list})),
+                ok: true,
+            })
+        }
+        _ => {
+            let mut out = format!(
+                "{d} changes sign at {} value(s) of {name} in [{a}, {b}] ({}; double-double, each sign trusted only where D exceeds its error bound)\n",
+                roots.len(),
+                p.name
+            );
+            for r in &roots {
+                out.push_str(&format!(
+                    "{name} = {}  ({:.0} correct digits)\n",
+                    shown(r),
+                    r.digits.floor()
+                ));
+            }
+            Ok(Outcome {
+                text: out,
+                ok: true,
+            })
+        }
+    }
+}
+
+/// `--scan NAME=A:B:N`.
+pub fn scan(p: &Problem, within: &str, order: u32, format: Format) -> Result<Outcome, String> {
+    let (name, a, b, n) = range("scan", within, true)?;
+    let rows = kamnf_twist::scan::scan(p, &name, &a, &b, n.unwrap_or(2), order)
+        .map_err(|e| e.to_string())?;
+    match format {
+        Format::Json => {
+            let list: Vec<Value> = rows
+                .iter()
+                .map(|r| {
+                    let d: Map<String, Value> = r
+                        .twists
+                        .iter()
+                        .map(|t| (t.index.to_string(), j!({"value": t.value, "nonzero": t.nonzero})))
+                        .collect();
+                    j!({
+                        "value": kamnf_poly::real::to_sci(r.value, 17),
+                        "omega": r.omega,
+                        "D": d,
+                        "resonance": r.resonance.as_ref().map(|(k, deg)| j!({"k": k, "degree": deg})),
+                        "failure": r.failure,
+                    })
+                })
+                .collect();
+            Ok(Outcome {
+                text: json(&j!({"param": name, "order": order, "rows": list})),
+                ok: true,
+            })
+        }
+        _ => {
+            let mut out = format!("{} over {name} in [{a}, {b}] (double-double)\n", p.name);
+            for r in &rows {
+                let x = kamnf_poly::real::to_sci(r.value, 12);
+                if let Some(f) = &r.failure {
+                    out.push_str(&format!("{name} = {x}: {f}\n"));
+                    continue;
+                }
+                let om: Vec<String> = r.omega.iter().map(|w| format!("{w:.10}")).collect();
+                let ds: Vec<String> = r
+                    .twists
+                    .iter()
+                    .map(|t| {
+                        format!(
+                            "D{} = {:.6e}{}",
+                            t.index,
+                            t.value,
+                            if t.nonzero { "" } else { " (~0)" }
+                        )
+                    })
+                    .collect();
+                let res = r
+                    .resonance
+                    .as_ref()
+                    .map(|(k, d)| format!("  resonance k = {k:?} at degree {d}"))
+                    .unwrap_or_default();
+                out.push_str(&format!(
+                    "{name} = {x}: omega = [{}]  {}{res}\n",
+                    om.join(", "),
+                    ds.join("  ")
+                ));
+            }
+            Ok(Outcome {
+                text: out,
+                ok: true,
+            })
+        }
+    }
+}

@@ -484,7 +484,19 @@ fn normalize_core<C: ComplexField>(
         // rounding residues of the removed ones, which are dropped.
         let kept = MPoly::from_terms(&xy, kept)?;
         let residue = &parts[d] - &kept;
-        if let Some((e, _)) = residue.terms().find(|(_, c)| !c.negligible(&before)) {
+        // the residues are {g, H2} - r: rounding of products of the generator (the removed
+        // terms over their divisors) with H2, so they are measured against that size
+        let widest = omega
+            .iter()
+            .max_by(|a, b| a.abs_f64().total_cmp(&b.abs_f64()))
+            .cloned()
+            .unwrap_or_else(C::one);
+        let amplified: Vec<C> = g
+            .terms()
+            .map(|(_, c)| c.mul(&widest))
+            .chain(before.iter().cloned())
+            .collect();
+        if let Some((e, _)) = residue.terms().find(|(_, c)| !c.negligible(&amplified)) {
             return Err(Error::Parse(format!(
                 "homological equation not solved at degree {d}: term {} remains",
                 show_xy(&e)

@@ -22,6 +22,7 @@ pub mod error;
 pub mod modular;
 pub mod paper;
 pub mod prove;
+pub mod scan;
 pub mod verdict;
 
 pub use certificate::{Claim, Conclusion, Evidence, Proof};

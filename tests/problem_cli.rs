@@ -1,0 +1,224 @@
+//! `kamnf birkhoff --problem`: the shipped examples, L4 against the literature, the JSON
+//! schema, and bad input.
+
+mod common;
+use common::{assert_one_line_error, kamnf};
+use kamnf_poly::{Real, DD};
+
+fn example(name: &str) -> String {
+    format!("{}/examples/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let (code, out, err) = kamnf(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?}: {e}\n{out}"))
+}
+
+/// Deprit & Deprit-Bartholome's critical mass ratio, where D4 = 0: with w^2 = w1^2 w2^2 =
+/// 27 mu (1 - mu)/4 it is the smaller root of 644 w^4 - 541 w^2 + 36 (Meyer & Schmidt 1986),
+/// so mu_c = (1 - sqrt(1 - 16 x / 27))/2 with x = (541 - sqrt(199945))/1288: 0.0109136676772...
+fn mu_c() -> DD {
+    let i = |n: i64| <DD as Real>::from_i64(n);
+    let x = (i(541) - i(199945).sqrt()) / i(1288);
+    <DD as Real>::from_f64(0.5) * (i(1) - (i(1) - i(16) * x / i(27)).sqrt())
+}
+
+#[test]
+fn every_example_runs() {
+    for f in [
+        "paper.toml",
+        "l4.toml",
+        "l4-spatial.toml",
+        "henon-heiles.toml",
+        "chain3.toml",
+    ] {
+        let v = json(&[
+            "birkhoff",
+            "--problem",
+            &example(f),
+            "--order",
+            "2",
+            "--format",
+            "json",
+        ]);
+        for key in [
+            "omega",
+            "H",
+            "verdict",
+            "precision",
+            "digits",
+            "krein",
+            "convention",
+        ] {
+            assert!(v.get(key).is_some(), "{f}: no {key}");
+        }
+        let n = v["pairs"].as_array().unwrap().len();
+        assert_eq!(v["omega"].as_array().unwrap().len(), n, "{f}");
+        if n == 2 {
+            assert!(v["D"]["4"].is_string(), "{f}");
+        } else if v["verdict"]["theorem"] != "dirichlet" {
+            assert!(
+                v["isoenergetic"].is_string() && v["kolmogorov"].is_string(),
+                "{f}"
+            );
+        }
+        let i = v["H"]["4"][0]["I"].as_array().unwrap();
+        assert_eq!(i.len(), n, "{f}");
+    }
+}
+
+#[test]
+fn the_critical_mass_ratio_of_l4_is_found_to_more_than_20_digits() {
+    let v = json(&[
+        "birkhoff",
+        "--problem",
+        &example("l4.toml"),
+        "--root",
+        "D4",
+        "--in",
+        "mu=0.001:0.03",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["determinant"], "D4");
+    assert_eq!(v["param"], "mu");
+    // one zero: the sign change at the 1:2 resonance is a pole, not a root
+    let roots = v["roots"].as_array().unwrap();
+    assert_eq!(roots.len(), 1, "{v}");
+    let digits = roots[0]["digits"].as_u64().unwrap();
+    assert!(digits >= 20, "{digits}");
+    let got: DD = <DD as Real>::parse_decimal(roots[0]["value"].as_str().unwrap()).unwrap();
+    let err = Real::to_f64(Real::abs(got - mu_c())) / 0.0109;
+    assert!(
+        err < 10f64.powi(-(digits as i32) + 1),
+        "{err:e} at {digits} digits"
+    );
+}
+
+#[test]
+fn at_the_critical_mass_ratio_d6_decides() {
+    let mu = kamnf_poly::real::to_sci(mu_c(), 32);
+    let v = json(&[
+        "birkhoff",
+        "--problem",
+        &example("l4.toml"),
+        "--set",
+        &format!("mu={mu}"),
+        "--order",
+        "3",
+        "--format",
+        "json",
+    ]);
+    // Meyer & Schmidt (1986): D6 != 0 there, so L4 is stable at mu_c too
+    assert_eq!(v["verdict"]["status"], "stable");
+    assert_eq!(v["verdict"]["theorem"], "arnold-moser");
+    let d4: f64 = v["D"]["4"].as_str().unwrap().parse().unwrap();
+    let d6: f64 = v["D"]["6"].as_str().unwrap().parse().unwrap();
+    assert!(d4.abs() < 1e-20 && d6.abs() > 1.0, "{d4} {d6}");
+}
+
+#[test]
+fn resonances_and_non_elliptic_points_are_one_line_errors() {
+    let l4 = example("l4.toml");
+    // the 1:2 mass ratio
+    let e = assert_one_line_error(&[
+        "birkhoff",
+        "--problem",
+        &l4,
+        "--set",
+        "mu=0.024293897142052321666222732688451",
+        "--order",
+        "2",
+    ]);
+    assert!(
+        e.contains("resonant term") && e.contains("--order 1"),
+        "{e}"
+    );
+    let e = assert_one_line_error(&["birkhoff", "--problem", &l4, "--set", "mu=1/20"]);
+    assert!(e.contains("not elliptic"), "{e}");
+    let e = assert_one_line_error(&["birkhoff", "--problem", &l4, "--precision", "exact"]);
+    assert!(e.contains("not all rational"), "{e}");
+    let e = assert_one_line_error(&[
+        "birkhoff",
+        "--problem",
+        &l4,
+        "--root",
+        "D4",
+        "--in",
+        "mu=0.001:0.005",
+    ]);
+    assert!(e.contains("no trusted sign change"), "{e}");
+    let e = assert_one_line_error(&["birkhoff", "--problem", &l4, "--set", "nu=1"]);
+    assert!(e.contains("not a parameter"), "{e}");
+}
+
+#[test]
+fn malformed_problem_files_are_one_line_errors() {
+    let dir = std::env::temp_dir().join(format!("kamnf-problem-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cases = [
+        (
+            "pairs = [[\"x\", \"px\"]\nhamiltonian = \"x\"",
+            "line 2, column 1",
+        ),
+        (
+            "pairs = [[\"x\", \"px\"]]\nhamiltonian = \"x^2+px^2\"\ncolour = 1",
+            "unknown field `colour`",
+        ),
+        ("pairs = [[\"x\", \"px\"]]", "missing field `hamiltonian`"),
+        (
+            "pairs = [[\"x\", \"px\"]]\nhamiltonian = \"x^2+px^2+a*x^3\"",
+            "uses a",
+        ),
+        (
+            "pairs = [[\"x\", \"px\"]]\nhamiltonian = \"(x-1)^2+px^2\"",
+            "not an equilibrium",
+        ),
+        (
+            "pairs = [[\"x\", \"px\"]]\nhamiltonian = \"x^2-px^2\"",
+            "not elliptic",
+        ),
+        (
+            "pairs = [[\"x\", \"px\"]]\nhamiltonian = \"x^2+px^2+(\"",
+            "the Hamiltonian",
+        ),
+    ];
+    for (i, (text, want)) in cases.iter().enumerate() {
+        let f = dir.join(format!("p{i}.toml"));
+        std::fs::write(&f, text).unwrap();
+        let e = assert_one_line_error(&["birkhoff", "--problem", f.to_str().unwrap()]);
+        assert!(e.contains(want), "{text}: {e}");
+    }
+    let e = assert_one_line_error(&["birkhoff", "--problem", "/nonexistent/p.toml"]);
+    assert!(e.contains("/nonexistent/p.toml"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_general_hamiltonian_typed_in_is_computed() {
+    // a quadratic part that is not diagonal, and a square root: the linear normal form is
+    // computed, the frequencies of x^2 + 2 px^2 being 2 sqrt(2) (Hessian diag(2, 4))
+    let v = json(&[
+        "birkhoff",
+        "--hamiltonian",
+        "q1^2 + 2*p1^2 + q2^2 + p2^2 + q1*q2^2 + sqrt(1+q2^2) - 1",
+        "--order",
+        "2",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["precision"], "dd");
+    let w: Vec<f64> = v["omega"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_str().unwrap().parse().unwrap())
+        .collect();
+    // q2^2 + p2^2 + (sqrt(1+q2^2) - 1) has Hessian diag(3, 2): frequency sqrt(6)
+    let mut sorted = w.clone();
+    sorted.sort_by(|a, b| b.total_cmp(a));
+    assert!((sorted[0] - 8f64.sqrt()).abs() < 1e-14, "{w:?}");
+    assert!((sorted[1] - 6f64.sqrt()).abs() < 1e-14, "{w:?}");
+    assert_eq!(v["verdict"]["theorem"], "dirichlet");
+}
