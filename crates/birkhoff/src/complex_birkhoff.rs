@@ -116,10 +116,10 @@ impl ComplexField for Complex<DD> {
     fn i() -> Self {
         Complex::new(<DD as Ring>::zero(), <DD as Ring>::one())
     }
-    // the f64 tolerances of `C64`, scaled to double-double's unit roundoff
+    // an imaginary part is rounding, amplified by the small divisors of high orders: it is
+    // dropped when below 1e-16 of the real part (the second route then measures the digits)
     fn is_real(&self) -> bool {
-        let u = <DD as Real>::UNIT_ROUNDOFF;
-        self.im.to_f64().abs() <= 1e7 * u * self.re.to_f64().abs().max(1.0)
+        self.im.to_f64().abs() <= 1e-16 * self.re.to_f64().abs().max(1.0)
     }
     fn negligible(&self, reference: &[Self]) -> bool {
         let u = <DD as Real>::UNIT_ROUNDOFF;
