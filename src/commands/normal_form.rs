@@ -4,19 +4,15 @@ use super::style::collected;
 use crate::output::{json, latex_document, Format};
 use crate::progress::Progress;
 use crate::Outcome;
-use kamnf_birkhoff::invariant_route::consolidate::{even_hamiltonian, symbolic_fast, to_param};
-use kamnf_birkhoff::invariant_route::reversible;
-use kamnf_birkhoff::invariant_route::route::w_vars;
+use kamnf_birkhoff::invariant_route::consolidate::{symbolic_fast, symbolic_fast_with};
 use kamnf_birkhoff::invariant_route::route::{normal_form, paper_omegas, CONVENTION, MAX_ORDER};
 use kamnf_birkhoff::invariant_route::scalar::Params;
-use kamnf_birkhoff::normal_form::Generators;
 use kamnf_birkhoff::NormalForm;
 use kamnf_poly::mpoly::latex_name;
-use kamnf_poly::{CdPoly, MPoly, Param, Rat, Ring, Show, Style};
+use kamnf_poly::{MPoly, Param, Rat, Ring, Show, Style};
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 use std::io::IsTerminal;
-use std::sync::atomic::{AtomicU32, Ordering};
 
 #[derive(clap::Args, Clone, Debug)]
 #[command(
@@ -99,36 +95,14 @@ pub fn symbolic_with_progress(n: u32, what: &str) -> Result<NormalForm<Param>, S
         return symbolic_fast(n).map_err(|e| e.to_string());
     }
     let bar = Progress::orders(what, 2, n);
-    symbolic_counting(n, |k| bar.at_order(2, k))
+    let nf = symbolic_fast_with(n, false, &mut on_order(|k| bar.at_order(2, k)));
+    nf.map_err(|e| e.to_string())
 }
 
-/// [`symbolic_fast`] step for step (kamnf-birkhoff's consolidated route, the same calls), with
-/// `on_order(k)` as order k = 2..=N starts: the route divides by (omega1 - omega2)/F twice per
-/// order, first for the generating function, and that division is ours to pass. The
-/// computation is not changed; the test below compares the two.
-fn symbolic_counting(n: u32, on_order: impl Fn(u32)) -> Result<NormalForm<Param>, String> {
-    let h = even_hamiltonian(n);
-    let w = [1, 1, 1, 0, 0];
-    let parts: Vec<CdPoly> = (0..=n)
-        .map(|d| CdPoly::from_rat(&h.weighted_part(&w, d as u64)))
-        .collect();
-    let calls = AtomicU32::new(0);
-    let (h, _) = reversible::normalize(&parts, |p| {
-        let c = calls.fetch_add(1, Ordering::Relaxed);
-        if c.is_multiple_of(2) {
-            on_order(2 + c / 2);
-        }
-        // (omega1 - omega2)/F = 4 G^2 = 4
-        p.scale_frac(1, 4)
-    });
-    let p = Params::symbolic();
-    Ok(NormalForm {
-        order: n,
-        omega: vec![p.omega1(), p.omega2().neg()],
-        actions: w_vars(),
-        h: to_param(&h).map_err(|e| e.to_string())?,
-        generators: Generators::None,
-    })
+/// The engine's "order k of n is complete" as "order k + 1 is being computed" (the bar's
+/// message), up to n.
+fn on_order(mut at: impl FnMut(u32)) -> impl FnMut(u32, u32) {
+    move |done, of| at((done + 1).min(of))
 }
 
 fn check_order(n: u32) -> Result<(), String> {
@@ -402,15 +376,16 @@ fn latex_part<S: Show + Ring>(p: &MPoly<S>) -> String {
 mod tests {
     use super::*;
 
-    /// The route with the order callback is the route: same H, every order reported once.
+    /// What the bar is shown: orders 2..=N as each starts, N again as the route ends, and
+    /// the engine's result is [`symbolic_fast`]'s.
     #[test]
-    fn the_counted_route_is_symbolic_fast() {
-        let seen = std::sync::Mutex::new(Vec::new());
-        let a = symbolic_counting(5, |k| seen.lock().unwrap().push(k)).unwrap();
+    fn the_bar_follows_the_orders_of_symbolic_fast() {
+        let mut seen = Vec::new();
+        let a = symbolic_fast_with(5, false, &mut on_order(|k| seen.push(k))).unwrap();
         let b = symbolic_fast(5).unwrap();
         assert_eq!(a.h, b.h);
         assert_eq!(a.omega, b.omega);
-        assert_eq!(*seen.lock().unwrap(), vec![2, 3, 4, 5]);
+        assert_eq!(seen, vec![2, 3, 4, 5, 5]);
     }
 
     #[test]

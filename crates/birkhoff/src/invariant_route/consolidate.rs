@@ -137,15 +137,22 @@ pub fn even_hamiltonian(n: u32) -> MPoly<Rat> {
 /// functions: converting them to [`Param`] costs far more than the normal form itself; see
 /// [`symbolic_fast_with_generators`]).
 pub fn symbolic_fast(n: u32) -> Result<NormalForm<Param>, Error> {
-    consolidated(n, false)
+    symbolic_fast_with(n, false, &mut |_, _| {})
 }
 
 /// [`symbolic_fast`] with the generating functions of every step, in (w1, w2, v3, v4).
 pub fn symbolic_fast_with_generators(n: u32) -> Result<NormalForm<Param>, Error> {
-    consolidated(n, true)
+    symbolic_fast_with(n, true, &mut |_, _| {})
 }
 
-fn consolidated(n: u32, with_generators: bool) -> Result<NormalForm<Param>, Error> {
+/// The consolidated route with `on_step(k, n)` called as each order k = 1..=N of the Lie
+/// series is complete (k = 1 when order 2 starts), so that a caller can show progress of a
+/// run that takes minutes. Once per order, never per term: the hot loop is not touched.
+pub fn symbolic_fast_with(
+    n: u32,
+    with_generators: bool,
+    on_step: &mut dyn FnMut(u32, u32),
+) -> Result<NormalForm<Param>, Error> {
     if !(2..=MAX_ORDER).contains(&n) {
         return Err(Error::Parse(format!(
             "order {n} is out of range 2..={MAX_ORDER}"
@@ -156,7 +163,20 @@ fn consolidated(n: u32, with_generators: bool) -> Result<NormalForm<Param>, Erro
     let parts: Vec<MPoly<Rat>> = (0..=n).map(|d| h.weighted_part(&w, d as u64)).collect();
     // (omega1 - omega2)/F = 4 G^2 = 4
     let parts: Vec<CdPoly> = parts.iter().map(CdPoly::from_rat).collect();
-    let (h, g) = crate::invariant_route::reversible::normalize(&parts, |p| p.scale_frac(1, 4));
+    // reversible::normalize divides by omega twice per order k = 2..=N, first for the
+    // generating function, before any other work of order k: the (2j)-th division starts
+    // order j + 2, so order j + 1 is complete (the test below pins this)
+    let divisions = std::cell::Cell::new(0u32);
+    let on_step = std::cell::RefCell::new(on_step);
+    let (h, g) = crate::invariant_route::reversible::normalize(&parts, |p| {
+        let c = divisions.get();
+        divisions.set(c + 1);
+        if c.is_multiple_of(2) {
+            (on_step.borrow_mut())(1 + c / 2, n);
+        }
+        p.scale_frac(1, 4)
+    });
+    (on_step.borrow_mut())(n, n);
     let p = Params::symbolic();
     Ok(NormalForm {
         order: n,
@@ -295,4 +315,24 @@ fn to_param_with(
         out.push(MPoly::from_terms(out_vars, terms)?);
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The route with the step callback is the route: the same H, and each order reported
+    /// once, in order (a change in how often `normalize` divides would show here).
+    #[test]
+    fn the_step_callback_reports_each_order_once_and_changes_nothing() {
+        let mut seen = Vec::new();
+        let a = symbolic_fast_with(5, false, &mut |k, of| seen.push((k, of))).unwrap();
+        let b = symbolic_fast(5).unwrap();
+        assert_eq!(a.h, b.h);
+        assert_eq!(a.omega, b.omega);
+        assert_eq!(seen, vec![(1, 5), (2, 5), (3, 5), (4, 5), (5, 5)]);
+        let mut none = Vec::new();
+        assert!(symbolic_fast_with(1, false, &mut |k, of| none.push((k, of))).is_err());
+        assert!(none.is_empty());
+    }
 }
