@@ -1,7 +1,7 @@
 //! The default run: every step checked, the same bytes every time, the documented sections.
 
 mod common;
-use common::{assert_one_line_error, assert_png, kamnf};
+use common::{assert_png, kamnf};
 
 #[test]
 fn default_run_is_the_report_and_every_check_holds() {
@@ -52,6 +52,35 @@ fn json_has_every_section_and_out_writes_files() {
     let svg = std::fs::read_to_string(dir.join("periods.svg")).unwrap();
     assert!(svg.starts_with("<svg"));
     assert_eq!(assert_png(&dir.join("periods.png")), (1280, 960));
+    // atomic writes leave no temporary file behind
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        ["periods.png", "periods.svg", "report.json", "report.tex"]
+    );
     std::fs::remove_dir_all(&dir).ok();
-    assert_one_line_error(&["report", "--out", "/proc/kamnf-cannot-write-here"]);
+}
+
+/// A folder that cannot be made (under a file, or in /proc; both also as root) is a failed
+/// write: exit 1, nothing on stdout, one line naming the folder.
+#[test]
+fn out_into_a_folder_that_cannot_be_made_is_exit_1() {
+    let file = std::env::temp_dir().join(format!("kamnf-report-file-{}", std::process::id()));
+    std::fs::write(&file, "not a folder").unwrap();
+    let under = file.join("results");
+    for dir in [under.to_str().unwrap(), "/proc/kamnf-cannot-write-here"] {
+        let (code, out, err) = kamnf(&["report", "--no-timings", "--out", dir]);
+        assert_eq!(code, 1, "{dir}: {err}");
+        assert!(out.is_empty(), "{out}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(
+            err.starts_with(&format!("kamnf: cannot create {dir}: ")),
+            "{err}"
+        );
+    }
+    std::fs::remove_file(&file).ok();
 }

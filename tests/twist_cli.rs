@@ -117,7 +117,7 @@ fn proof_writes_the_whole_object_the_same_bytes_and_the_output_is_unchanged() {
     let text = String::from_utf8(plain.stdout).unwrap();
     let statement = v["conclusion"]["statement"].as_str().unwrap();
     assert!(text.ends_with(&format!("\n{statement}\n")));
-    // an unwritable path: one line, exit 2
+    // a missing folder: one line naming the file, nothing on stdout, exit 1 (a failed write)
     let out = kamnf(&[
         "twist",
         "--order",
@@ -125,11 +125,45 @@ fn proof_writes_the_whole_object_the_same_bytes_and_the_output_is_unchanged() {
         "--proof",
         "/nonexistent-dir/p.json",
     ]);
-    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(out.status.code(), Some(1));
+    assert!(out.stdout.is_empty());
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(
-        err.starts_with("kamnf: cannot write the proof to /nonexistent-dir/p.json"),
+        err.starts_with("kamnf: cannot write /nonexistent-dir/p.json: "),
         "{err}"
     );
     assert_eq!(err.lines().count(), 1);
+}
+
+/// `--proof` writes through a temporary file renamed into place: the folder holds the proof
+/// and nothing else, and a file where a folder should be is a write error (exit 1), also as root.
+#[test]
+fn the_proof_is_written_atomically() {
+    let dir = std::env::temp_dir().join(format!("kamnf-twist-atomic-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("p.json");
+    let out = kamnf(&["twist", "--order", "3", "--proof", p.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names, vec!["p.json".to_string()]);
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap();
+    assert_eq!(v["order"], 3);
+    let under_a_file = p.join("q.json");
+    let out = kamnf(&[
+        "twist",
+        "--order",
+        "3",
+        "--proof",
+        under_a_file.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.starts_with(&format!("kamnf: cannot write {}: ", under_a_file.display())),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -105,12 +105,9 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         verdict,
     ));
     if let Some(dir) = &a.out {
-        std::fs::create_dir_all(dir).map_err(|e| format!("--out {}: {e}", dir.display()))?;
-        kamnf_plot::save_both(&periods::plot(table), dir, "periods")?;
+        crate::output::save_figure_both(&periods::plot(table), dir, "periods")?;
         for (name, body) in [("report.tex", &tex), ("report.json", &json(&value))] {
-            let path = dir.join(name);
-            std::fs::write(&path, body)
-                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            crate::output::write_file(&dir.join(name), body.as_bytes())?;
         }
     }
     let text = match a.format {

@@ -30,8 +30,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     check_order(a.order).map_err(|e| format!("--{e}"))?;
     let t = prove(a.order).map_err(|e| e.to_string())?;
     if let Some(path) = &a.proof {
-        std::fs::write(path, t.proof.to_json())
-            .map_err(|e| format!("cannot write the proof to {}: {e}", path.display()))?;
+        crate::output::write_file(path, t.proof.to_json().as_bytes())?;
     }
     let verdicts = check(&t.proof);
     let ok = holds(&t.proof, &verdicts);
