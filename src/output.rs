@@ -156,10 +156,110 @@ pub fn tex_breakable(s: &str) -> String {
     o
 }
 
+/// A long formula that never runs off the page: display-style math in ragged-right
+/// paragraphs where TeX may break a line only where [`tex_break_points`] allows it (between
+/// terms, never inside a number, a fraction or a short factor), instead of rows of an
+/// `align*` that are as wide as they happen to be. The first paragraph starts at the
+/// margin, later ones 2em in (one term of a sum each, as the paper sets them); every
+/// continuation line is 4em in. Base LaTeX only: no breqn.
+pub fn tex_flow(paras: &[String]) -> String {
+    let mut o =
+        String::from("\\par\\medskip\n{\\raggedright\\binoppenalty=10000 \\relpenalty=10000\n");
+    for (i, p) in paras.iter().enumerate() {
+        let lead = if i == 0 { "" } else { "\\hspace*{2em}" };
+        o.push_str(&format!(
+            "\\noindent\\hangindent=4em\\hangafter=1 {lead}$\\displaystyle {p}$\\par\n"
+        ));
+    }
+    o.push_str("}\\medskip\n");
+    o
+}
+
+/// `s` (a math fragment, `\n` between its lines) with break points for [`tex_flow`]: before
+/// ` + ` and ` - ` outside braces, free at the top level and discouraged (penalty 200 a
+/// level) inside parentheses longer than a short factor like `(f_{1} + f_{2})`, which stays
+/// whole; a `\n` at the top level forces a break, one inside parentheses is a space.
+pub fn tex_break_points(s: &str) -> String {
+    /// A parenthesised group shorter than this (in LaTeX source) is never broken.
+    const SHORT: usize = 40;
+    let b = s.as_bytes();
+    // the length of the group each '(' opens (unmatched: to the end)
+    let mut len = vec![0usize; b.len()];
+    let mut open = Vec::new();
+    for (i, &c) in b.iter().enumerate() {
+        match c {
+            b'(' => open.push(i),
+            b')' => {
+                if let Some(j) = open.pop() {
+                    len[j] = i - j;
+                }
+            }
+            _ => {}
+        }
+    }
+    for j in open {
+        len[j] = b.len() - j;
+    }
+    let mut o = String::with_capacity(s.len() + s.len() / 4);
+    // the enclosing groups: whether each may be broken
+    let mut groups: Vec<bool> = Vec::new();
+    let mut braces = 0usize;
+    for (i, ch) in s.char_indices() {
+        match ch {
+            '{' => braces += 1,
+            '}' => braces = braces.saturating_sub(1),
+            '(' => groups.push(len[i] >= SHORT),
+            ')' => {
+                groups.pop();
+            }
+            _ => {}
+        }
+        let forced = ch == '\n' && groups.is_empty() && braces == 0;
+        if forced {
+            o.push_str(" \\penalty-10000");
+        }
+        let ch = if ch == '\n' { ' ' } else { ch };
+        let top = braces == 0 && groups.iter().all(|&g| g);
+        if !forced && top && ch == ' ' && matches!(b.get(i + 1..i + 3), Some(b"+ " | b"- ")) {
+            if groups.is_empty() {
+                o.push_str(" \\allowbreak");
+            } else {
+                o.push_str(&format!(" \\penalty{}", 200 * groups.len()));
+            }
+        }
+        o.push(ch);
+    }
+    o
+}
+
 /// A standalone document around `body`; every LaTeX output of kamnf goes through here, so
 /// that one preamble compiles them all.
 pub fn latex_document(body: &str) -> String {
     format!(
         "\\documentclass{{article}}\n\\usepackage{{amsmath,amssymb}}\n\\usepackage[margin=2cm]{{geometry}}\n\\allowdisplaybreaks\n\\sloppy\n\\begin{{document}}\n{body}\n\\end{{document}}\n"
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Breaks go between terms only: not inside a number or a fraction, not inside a short
+    /// factor; a top-level line end is a forced break, one inside parentheses a space.
+    #[test]
+    fn break_points_fall_between_terms() {
+        assert_eq!(
+            tex_break_points("\\frac{12 + 3}{4} w_{1} - 1234567 w_{2}"),
+            "\\frac{12 + 3}{4} w_{1} \\allowbreak - 1234567 w_{2}"
+        );
+        assert_eq!(
+            tex_break_points("(f_{1} + f_{2}) \\mu\n+ 8 f_{1}"),
+            "(f_{1} + f_{2}) \\mu \\penalty-10000 + 8 f_{1}"
+        );
+        let long = "2 (11 f_{1}^{2} + 36 f_{1} f_{2} + f_{2}^{2}\n+ 7 f_{2}^{3}) \\mu";
+        assert_eq!(
+            tex_break_points(long),
+            "2 (11 f_{1}^{2} \\penalty200 + 36 f_{1} f_{2} \\penalty200 + f_{2}^{2} \\penalty200 + 7 f_{2}^{3}) \\mu"
+        );
+    }
 }

@@ -44,16 +44,13 @@ fn compile(dir: &Path, name: &str, tex: &str) {
         &log[log.len().saturating_sub(3000)..]
     );
     assert!(dir.join(format!("{name}.pdf")).exists());
-    // overfull boxes wider than 20pt mean a formula runs off the page
-    for line in log.lines().filter(|l| l.starts_with("Overfull \\hbox")) {
-        let pt: f64 = line
-            .split('(')
-            .nth(1)
-            .and_then(|s| s.split("pt").next())
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(0.0);
-        assert!(pt < 20.0, "{name}.tex: {line}");
-    }
+    // an overfull box is a formula (or a word) running into the margin or off the page
+    let log = std::fs::read_to_string(dir.join(format!("{name}.log"))).unwrap();
+    let overfull: Vec<&str> = log
+        .lines()
+        .filter(|l| l.starts_with("Overfull \\hbox"))
+        .collect();
+    assert!(overfull.is_empty(), "{name}.tex: {overfull:#?}");
 }
 
 /// Eq. (HamToBeNormaled) at f1 = 3, f2 = 1, mu = 1/2 in (Q1, P1, Q2, P2), typed in as
@@ -87,11 +84,50 @@ fn every_latex_output_compiles() {
             kamnf(&["normal-form", "--order", "6", "--format", "latex"]),
         ),
         (
+            "normal_form_h16",
+            kamnf(&["normal-form", "--order", "8", "--format", "latex"]),
+        ),
+        (
             "normal_form_at",
             kamnf(&[
                 "normal-form",
                 "--at",
                 "f1=3,f2=1,mu=1/2",
+                "--format",
+                "latex",
+            ]),
+        ),
+        // the points and orders of issue 14 item 2, each of which ran off the page
+        (
+            "normal_form_at_thirds",
+            kamnf(&[
+                "normal-form",
+                "--at",
+                "f1=7/3,f2=1/5,mu=-11/13",
+                "--format",
+                "latex",
+            ]),
+        ),
+        (
+            "normal_form_at_h12",
+            kamnf(&[
+                "normal-form",
+                "--at",
+                "f1=3,f2=1,mu=1/2",
+                "--order",
+                "6",
+                "--format",
+                "latex",
+            ]),
+        ),
+        (
+            "normal_form_at_h16",
+            kamnf(&[
+                "normal-form",
+                "--at",
+                "f1=3,f2=1,mu=1/2",
+                "--order",
+                "8",
                 "--format",
                 "latex",
             ]),

@@ -1,7 +1,7 @@
 //! `kamnf normal-form`: H2, H4, ..., H_{2N} of eq. (HamToBeNormaled).
 
 use super::style::collected;
-use crate::output::{json, latex_document, Format};
+use crate::output::{json, latex_document, tex_break_points, tex_flow, Format};
 use crate::progress::Progress;
 use crate::Outcome;
 use kamnf_birkhoff::invariant_route::consolidate::{symbolic_fast, symbolic_fast_with};
@@ -290,11 +290,10 @@ pub fn render<S: Show + Ring>(
 pub fn latex_body<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>) -> String {
     let mut body = String::new();
     for k in 1..=nf.order as usize {
-        body.push_str(&format!(
-            "\\begin{{align*}}\nH_{{{}}} = {}\n\\end{{align*}}\n",
-            2 * k,
-            latex_part(&nf.h[k])
-        ));
+        body.push_str(&tex_flow(&latex_part(
+            &format!("H_{{{}}} = ", 2 * k),
+            &nf.h[k],
+        )));
     }
     let what = match at {
         None => "symbolic in $f_1, f_2, \\mu$".to_string(),
@@ -314,15 +313,17 @@ pub fn latex_body<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>) 
     )
 }
 
-/// One H_{2k} in LaTeX; symbolic parts get the paper's common factor and collected
-/// coefficients, one term (and one power of mu) a line; numeric ones print as they are.
-fn latex_part<S: Show + Ring>(p: &MPoly<S>) -> String {
+/// One H_{2k} in LaTeX as the paragraphs of [`tex_flow`], `lead` (`H_{8} = `) first:
+/// symbolic parts get the paper's common factor and collected coefficients, one term a
+/// paragraph and one power of mu a line; numeric ones are one sum that breaks between terms.
+fn latex_part<S: Show + Ring>(lead: &str, p: &MPoly<S>) -> Vec<String> {
     let any: &dyn std::any::Any = p;
     let Some(pp) = any.downcast_ref::<MPoly<Param>>() else {
-        return format!("&{}", p.to_latex());
+        return vec![format!("{lead}{}", tex_break_points(&p.to_latex()))];
     };
     let common = Param::common_factor(pp.coeffs());
-    let mut lines = Vec::new();
+    let mut paras = Vec::new();
+    let mut short = Vec::new();
     for (i, (e, c)) in pp.terms().enumerate() {
         let inner = c.div(&common).expect("the common factor divides");
         let col = collected(&inner, Style::Latex);
@@ -346,30 +347,30 @@ fn latex_part<S: Show + Ring>(p: &MPoly<S>) -> String {
             (_, true) => "- ",
         };
         if col.lines.len() == 1 {
-            lines.push(format!("&{sign}{} {mono}", col.lines[0]));
+            short.push(format!("{sign}{} {mono}", col.lines[0]));
+            paras.push(format!(
+                "{sign}{}",
+                tex_break_points(&format!("{} {mono}", col.lines[0]))
+            ));
         } else {
-            lines.push(format!("&{sign}\\bigl({}", col.lines[0]));
-            for l in &col.lines[1..col.lines.len() - 1] {
-                lines.push(format!("&\\qquad {l}"));
-            }
-            lines.push(format!(
-                "&\\qquad {}\\bigr) {mono}",
-                col.lines[col.lines.len() - 1]
+            paras.push(format!(
+                "{sign}\\bigl({}\\bigr) {mono}",
+                tex_break_points(&col.lines.join("\n"))
             ));
         }
     }
-    // a short part (every coefficient on one line, few terms) stays on one line
-    if lines.len() == pp.len() && pp.len() <= 3 {
-        let joined: Vec<String> = lines
-            .iter()
-            .map(|l| l.trim_start_matches('&').to_string())
-            .collect();
-        lines = vec![format!("&{}", joined.join(" "))];
+    // a short part (every coefficient on one line, few terms) is one sum
+    if short.len() == pp.len() && pp.len() <= 3 {
+        paras = vec![tex_break_points(&short.join(" "))];
     }
-    let last = lines.len() - 1;
-    lines[last].push_str("\\Bigr)");
-    lines[0] = format!("{} \\Bigl({}", common.show(Style::Latex), lines[0]);
-    lines.join("\\\\\n")
+    // later terms lead with their sign, as binary operators
+    for p in paras.iter_mut().skip(1) {
+        p.insert_str(0, "{}");
+    }
+    let last = paras.len() - 1;
+    paras[last].push_str("\\Bigr)");
+    paras[0] = format!("{lead}{} \\Bigl({}", common.show(Style::Latex), paras[0]);
+    paras
 }
 
 #[cfg(test)]
