@@ -122,38 +122,47 @@ pub fn json<T: serde::Serialize>(v: &T) -> String {
     s
 }
 
-/// Text for LaTeX's text mode: special characters escaped.
+/// Text for LaTeX's text mode: special characters escaped. `|` is `\textbar` (in the
+/// default OT1 encoding the character prints as an em dash), and `*` is a centred dot only
+/// as a product (between a name or number and a name, number or parenthesis): `gcd*` keeps
+/// its asterisk.
 pub fn tex_text(s: &str) -> String {
-    let mut o = String::new();
-    for ch in s.chars() {
-        match ch {
-            '\\' => o.push_str("\\textbackslash{}"),
-            '{' | '}' | '$' | '&' | '#' | '%' | '_' => {
-                o.push('\\');
-                o.push(ch);
-            }
-            '^' => o.push_str("\\textasciicircum{}"),
-            '~' => o.push_str("\\textasciitilde{}"),
-            '<' => o.push_str("\\textless{}"),
-            '>' => o.push_str("\\textgreater{}"),
-            '*' => o.push_str("$\\cdot$"),
-            _ => o.push(ch),
-        }
-    }
-    o
+    let chars: Vec<char> = s.chars().collect();
+    (0..chars.len()).map(|i| tex_char(&chars, i)).collect()
 }
 
 /// Like [`tex_text`], with a line break allowed after every operator and comma, for long
 /// formulas quoted as text.
 pub fn tex_breakable(s: &str) -> String {
+    let chars: Vec<char> = s.chars().collect();
     let mut o = String::new();
-    for ch in s.chars() {
-        o.push_str(&tex_text(&ch.to_string()));
+    for (i, &ch) in chars.iter().enumerate() {
+        o.push_str(&tex_char(&chars, i));
         if matches!(ch, '+' | '-' | '*' | ',' | '(' | '/') {
             o.push_str("\\allowbreak{}");
         }
     }
     o
+}
+
+/// `chars[i]` for text mode (its neighbours decide what a `*` is).
+fn tex_char(chars: &[char], i: usize) -> String {
+    let ch = chars[i];
+    let operand =
+        |c: Option<&char>, open: char| c.is_some_and(|&c| c.is_ascii_alphanumeric() || c == open);
+    match ch {
+        '\\' => "\\textbackslash{}".into(),
+        '{' | '}' | '$' | '&' | '#' | '%' | '_' => format!("\\{ch}"),
+        '^' => "\\textasciicircum{}".into(),
+        '~' => "\\textasciitilde{}".into(),
+        '<' => "\\textless{}".into(),
+        '>' => "\\textgreater{}".into(),
+        '|' => "\\textbar{}".into(),
+        '*' if i > 0 && operand(chars.get(i - 1), ')') && operand(chars.get(i + 1), '(') => {
+            "$\\cdot$".into()
+        }
+        _ => ch.to_string(),
+    }
 }
 
 /// A long formula that never runs off the page: display-style math in ragged-right
@@ -232,6 +241,172 @@ pub fn tex_break_points(s: &str) -> String {
     o
 }
 
+/// An expression as read (`Expr`: nothing expanded, combined or cancelled, so that a
+/// misprint such as `1/2*(f1+f1)` stays as printed) in LaTeX math.
+pub fn tex_expr(e: &kamnf_poly::expr::Expr) -> String {
+    use kamnf_poly::expr::{Expr, Func};
+    use kamnf_poly::mpoly::latex_name;
+    use kamnf_poly::Show;
+    // a factor or a base in parentheses unless it is a name, a call or a natural number
+    fn atom(e: &Expr) -> String {
+        match e {
+            Expr::Name(_) | Expr::Pi | Expr::Call(..) => tex_expr(e),
+            Expr::Num(r) if r.is_integer() && !r.is_negative() => tex_expr(e),
+            _ => format!("({})", tex_expr(e)),
+        }
+    }
+    /// Factors (rendered, and whether each is a number), side by side.
+    fn product(fs: &[(String, bool)]) -> String {
+        let mut o = String::new();
+        for (i, (t, num)) in fs.iter().enumerate() {
+            // two numbers side by side need a dot
+            if i > 0 {
+                o.push_str(if *num && fs[i - 1].1 { " \\cdot " } else { " " });
+            }
+            o.push_str(t);
+        }
+        o
+    }
+    /// `s` without parentheses around the whole of it (a fraction's bar groups it).
+    fn bare(s: &str) -> &str {
+        let Some(inner) = s.strip_prefix('(').and_then(|t| t.strip_suffix(')')) else {
+            return s;
+        };
+        let mut depth = 0i32;
+        for c in inner.chars() {
+            depth += match c {
+                '(' => 1,
+                ')' => -1,
+                _ => 0,
+            };
+            if depth < 0 {
+                return s;
+            }
+        }
+        inner
+    }
+    fn factor(f: &Expr) -> (String, bool) {
+        let t = match f {
+            Expr::Pow(..) => tex_expr(f),
+            _ => atom(f),
+        };
+        let num = match f {
+            Expr::Pow(b, _) => matches!(**b, Expr::Num(_)),
+            _ => matches!(f, Expr::Num(_)),
+        };
+        (t, num)
+    }
+    match e {
+        Expr::Num(r) => r.show(kamnf_poly::Style::Latex),
+        Expr::Pi => "\\pi".into(),
+        Expr::Name(n) => latex_name(n),
+        Expr::Sum(ts) => {
+            let mut o = String::new();
+            for (i, (neg, t)) in ts.iter().enumerate() {
+                let body = match &**t {
+                    Expr::Sum(_) => format!("({})", tex_expr(t)),
+                    _ => tex_expr(t),
+                };
+                o.push_str(match (i, neg) {
+                    (0, false) => "",
+                    (0, true) => "-",
+                    (_, false) => " + ",
+                    (_, true) => " - ",
+                });
+                o.push_str(&body);
+            }
+            o
+        }
+        Expr::Product(fs) => {
+            // a number over a number (`1/2*x`) is a fraction of its own, as printed
+            // a leading negative number is the sign of the product
+            if let Some((false, n)) = fs.first() {
+                let pos = match &**n {
+                    Expr::Num(r) if r.is_negative() => {
+                        Some(std::sync::Arc::new(Expr::Num(kamnf_poly::Ring::neg(r))))
+                    }
+                    Expr::Neg(x) => Some(x.clone()),
+                    _ => None,
+                };
+                if let Some(p) = pos {
+                    let mut fs = fs.clone();
+                    fs[0].1 = p;
+                    return format!("-{}", tex_expr(&Expr::Product(fs)));
+                }
+            }
+            let mut up: Vec<(String, bool)> = Vec::new();
+            let mut down: Vec<(String, bool)> = Vec::new();
+            let mut i = 0;
+            while i < fs.len() {
+                match (&fs[i], fs.get(i + 1)) {
+                    ((false, a), Some((true, b)))
+                        if matches!(**a, Expr::Num(_)) && matches!(**b, Expr::Num(_)) =>
+                    {
+                        up.push((
+                            format!("\\frac{{{}}}{{{}}}", tex_expr(a), tex_expr(b)),
+                            true,
+                        ));
+                        i += 2;
+                        continue;
+                    }
+                    ((false, a), _) => up.push(factor(a)),
+                    ((true, b), _) => down.push(factor(b)),
+                }
+                i += 1;
+            }
+            if down.is_empty() {
+                return product(&up);
+            }
+            // a fraction cannot be broken across lines: long factors stand after it, as
+            // the paper writes its coefficients (`\frac{32 (f_1+f_2)^5}{(f_1-f_2)^2} (...)`)
+            let (long, short): (Vec<_>, Vec<_>) = up.into_iter().partition(|f| f.0.len() > 40);
+            let top = if short.is_empty() {
+                "1".into()
+            } else {
+                product(&short)
+            };
+            let frac = format!("\\frac{{{}}}{{{}}}", bare(&top), bare(&product(&down)));
+            if long.is_empty() {
+                frac
+            } else {
+                format!("{frac} {}", product(&long))
+            }
+        }
+        Expr::Neg(x) => match &**x {
+            Expr::Sum(_) => format!("-({})", tex_expr(x)),
+            _ => format!("-{}", tex_expr(x)),
+        },
+        Expr::Pow(b, k) => format!("{}^{{{}}}", atom(b), k.show(kamnf_poly::Style::Latex)),
+        Expr::Call(f, x) => match f {
+            Func::Sqrt => format!("\\sqrt{{{}}}", tex_expr(x)),
+            _ => format!("\\{}({})", f.name(), tex_expr(x)),
+        },
+    }
+}
+
+/// A formula quoted from the paper or computed, as mathematics in running text: the
+/// paper's own LaTeX source typeset, a number verbatim, an expression kamnf reads through
+/// [`tex_expr`] with [`tex_break_points`]; anything else (prose with formulas) as
+/// breakable typewriter text.
+pub fn tex_quoted_formula(s: &str) -> String {
+    let t = s.trim();
+    let decimal = !t.is_empty()
+        && t.trim_start_matches('-')
+            .chars()
+            .all(|c| c.is_ascii_digit() || c == '.');
+    if decimal {
+        return format!("${t}$");
+    }
+    // the paper's source: a control sequence or a braced sub- or superscript
+    if t.contains('\\') || t.contains("_{") || t.contains("^{") {
+        return format!("${t}$");
+    }
+    match kamnf_poly::expr::Expr::parse(t) {
+        Ok(e) => format!("${}$", tex_break_points(&tex_expr(&e))),
+        Err(_) => format!("\\texttt{{{}}}", tex_breakable(s)),
+    }
+}
+
 /// A standalone document around `body`; every LaTeX output of kamnf goes through here, so
 /// that one preamble compiles them all.
 pub fn latex_document(body: &str) -> String {
@@ -260,6 +435,40 @@ mod tests {
         assert_eq!(
             tex_break_points(long),
             "2 (11 f_{1}^{2} \\penalty200 + 36 f_{1} f_{2} \\penalty200 + f_{2}^{2} \\penalty200 + 7 f_{2}^{3}) \\mu"
+        );
+    }
+
+    /// Quoted formulas keep their printed form, typeset as mathematics.
+    #[test]
+    fn quoted_formulas_are_mathematics_as_printed() {
+        assert_eq!(
+            tex_quoted_formula("1/2*(f1+f1)"),
+            "$\\frac{1}{2} (f_{1} + f_{1})$"
+        );
+        assert_eq!(
+            tex_quoted_formula("-64*(f1+f2)^7/(f1-f2)^4"),
+            "$-\\frac{64 (f_{1} + f_{2})^{7}}{(f_{1} - f_{2})^{4}}$"
+        );
+        assert_eq!(tex_quoted_formula(".9995410553688"), "$.9995410553688$");
+        assert_eq!(tex_quoted_formula("A_{20}w_1^2"), "$A_{20}w_1^2$");
+        assert_eq!(
+            tex_quoted_formula("a |b|"),
+            "\\texttt{a \\textbar{}b\\textbar{}}"
+        );
+    }
+
+    /// Issue 14 item 11: `|` is not an em dash, and only a product's `*` is a dot.
+    #[test]
+    fn bars_and_asterisks_in_text() {
+        assert_eq!(tex_text("log2 |x|"), "log2 \\textbar{}x\\textbar{}");
+        assert_eq!(tex_text("printed.gcd* holds"), "printed.gcd* holds");
+        assert_eq!(
+            tex_text("128*(f1 + f2)*mu"),
+            "128$\\cdot$(f1 + f2)$\\cdot$mu"
+        );
+        assert_eq!(
+            tex_breakable("gcd*, 2*x"),
+            "gcd*\\allowbreak{},\\allowbreak{} 2$\\cdot$\\allowbreak{}x"
         );
     }
 }

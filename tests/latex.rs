@@ -166,3 +166,46 @@ fn every_latex_output_compiles() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Issue 14 items 11 and 12: glyphs that LaTeX misprints, formulas typeset as mathematics,
+/// and the context each document needs.
+#[test]
+fn latex_glyphs_formulas_and_context() {
+    let twist = kamnf(&["twist", "--order", "5", "--format", "latex"]);
+    assert!(twist.contains("D_{6} = "), "{twist}");
+    assert!(!twist.contains("^{1}"), "a first power printed as ^1");
+    let errata = kamnf(&["errata", "--format", "latex"]);
+    // the paper's source is typeset, not shown verbatim; computed formulas are mathematics
+    assert!(
+        errata.contains("Printed: $H_4=8(f_1+f_2)^3\\Bigl("),
+        "{errata}"
+    );
+    assert!(
+        !errata.contains("\\textbackslash"),
+        "LaTeX source shown verbatim"
+    );
+    assert!(errata.contains("Printed: $\\frac{1}{2} (f_{1} + f_{1})$"));
+    assert!(errata.contains("Computed: $\\frac{f_{1} + f_{2}}{2}$"));
+    assert!(errata.contains("Computed: $0.999541055368733061633$"));
+    // `|` in text mode is an em dash in OT1
+    assert!(errata.contains("log2 \\textbar{}"));
+    for line in errata.lines() {
+        let text: String = line.split('$').step_by(2).collect();
+        assert!(!text.contains('|'), "a text-mode | in {line}");
+    }
+    let nf = kamnf(&["normal-form", "--format", "latex"]);
+    assert!(nf.contains("$w_j = (Q_j^2 + P_j^2)/2$"));
+    assert!(nf.contains("multiplier $4 (f_1 - f_2)(f_1 + f_2)$ is ignored"));
+    let periods = kamnf(&["periods", "--format", "latex"]);
+    assert_eq!(periods.matches("\\begin{tabular}").count(), 1, "one table");
+    for part in [
+        "$f_1 = $ $\\frac{\\sqrt{5}}{2}$",
+        "$f_2 = $ $1$",
+        "$\\mu = $ $",
+        "$q_0 = $ $(",
+        "$p_0 = $ $(",
+        "integrated in f64 (double precision)",
+    ] {
+        assert!(periods.contains(part), "{part} missing from:\n{periods}");
+    }
+}

@@ -1,7 +1,7 @@
 //! `kamnf errata`: every disagreement between the engine and the printed paper, each
 //! recomputed when the command runs.
 
-use crate::output::{json, latex_document, tex_breakable, tex_text, Format};
+use crate::output::{json, latex_document, tex_quoted_formula, tex_text, Format};
 use crate::Outcome;
 use kamnf_paper::errata::{collect, Erratum};
 
@@ -47,11 +47,11 @@ pub fn latex_body(list: &[Erratum]) -> String {
     let mut out = String::from("\\section*{Errata}\n\\begin{enumerate}\n");
     for e in list {
         out.push_str(&format!(
-            "\\item \\textbf{{{}}} ({})\\\\\nPrinted: \\texttt{{{}}}\\\\\nComputed: \\texttt{{{}}}\\\\\n{}\n",
+            "\\item \\textbf{{{}}} ({})\\\\\nPrinted: {}\\\\\nComputed: {}\\\\\n{}\n",
             tex_text(&e.item),
             tex_text(&e.kind),
-            tex_breakable(&e.printed),
-            tex_breakable(&e.computed),
+            tex_quoted_formula(&e.printed),
+            tex_quoted_formula(&e.computed),
             tex_text(&e.explanation)
         ));
     }

@@ -306,7 +306,11 @@ pub fn latex_body<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>) 
     };
     format!(
         "\\noindent Normal form of eq.~(HamToBeNormaled) through $H_{{{}}}$, {what}. \
-         $\\omega_1 = {}$, $\\omega_2 = {}$.\n{body}",
+         $\\omega_1 = {}$, $\\omega_2 = {}$. \
+         The actions are $w_j = (Q_j^2 + P_j^2)/2$ in the coordinates $(Q_1, P_1, Q_2, P_2)$ of \
+         the paper's linear normal form, treated with the canonical bracket: the symplectic \
+         multiplier $4 (f_1 - f_2)(f_1 + f_2)$ is ignored, as in the paper, so that \
+         $H_2 = \\omega_1 w_1 - \\omega_2 w_2$.\n{body}",
         2 * nf.order,
         paper_omegas(nf).0.show(Style::Latex),
         paper_omegas(nf).1.show(Style::Latex)

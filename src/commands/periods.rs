@@ -2,7 +2,7 @@
 //! SO(2)-reduced motion of eq. (HamToBeNormaled), integrated numerically, against the periods
 //! of the truncated normal forms H^nf_2i of eq. (nfs) (Table nf-ok-table).
 
-use crate::output::{json, latex_document, save_figure, Format};
+use crate::output::{json, latex_document, save_figure, tex_quoted_formula, Format};
 use crate::progress::Progress;
 use crate::Outcome;
 use kamnf_birkhoff::invariant_route::route::MAX_ORDER;
@@ -283,40 +283,56 @@ pub fn render<R: Working>(a: &Args, t: &Table<R>) -> Result<String, String> {
             }
             s
         }
-        Format::Latex => latex_document(&latex_body(t)),
+        Format::Latex => latex_document(&latex_body(a, t)),
     })
 }
 
-/// One table of T/T0 and one per order (T^nf/T0 and r), so that every digit fits the page.
-pub fn latex_body<R: Working>(t: &Table<R>) -> String {
+/// The LaTeX body: the data of the run (f1, f2, mu, q0, p0, the precision) and one table,
+/// a row per eps and order (T/T0 on the first row of each eps), narrow enough for every
+/// digit to fit the page.
+pub fn latex_body<R: Working>(a: &Args, t: &Table<R>) -> String {
+    let vector = |v: &str| {
+        if v.chars()
+            .all(|c| c.is_ascii_digit() || matches!(c, '.' | ',' | '-' | '+' | 'e' | ' '))
+        {
+            format!("$({})$", v.replace(',', ", "))
+        } else {
+            format!("\\texttt{{({})}}", crate::output::tex_breakable(v))
+        }
+    };
     let mut s = format!(
-        "\\section*{{Period check (Table nf-ok-table)}}\n$T_0 = 2\\pi/(f_1 - f_2) = {}$.\n\n\\begin{{center}}\\footnotesize\n\\begin{{tabular}}{{|l|l|}}\n\\hline\n$\\epsilon$ & $T(\\epsilon)/T_0$\\\\\n\\hline\n",
+        "\\section*{{Period check (Table nf-ok-table)}}\n\\noindent Periods of the SO(2)-reduced motion of eq.~(HamToBeNormaled) against the normal forms $H^{{\\text{{nf}}}}_{{2i}}$ of eq.~(nfs), at $f_1 = $ {}, $f_2 = $ {}, $\\mu = $ {}, $q_0 = $ {}, $p_0 = $ {}, integrated in {} ({}). $T_0 = 2\\pi/(f_1 - f_2) = {}$.\n\n\\begin{{center}}\\footnotesize\n\\begin{{tabular}}{{|l|l|c|l|r|}}\n\\hline\n$\\epsilon$ & $T(\\epsilon)/T_0$ & $2i$ & $T^{{\\text{{nf}}}}_{{2i}}(\\epsilon)/T_0$ & $r_{{2i,\\epsilon}}$\\\\\n\\hline\n",
+        tex_quoted_formula(&a.f1),
+        tex_quoted_formula(&a.f2),
+        tex_quoted_formula(&a.mu),
+        vector(&a.q0),
+        vector(&a.p0),
+        R::NAME,
+        if R::NAME == "f64" {
+            "double precision"
+        } else {
+            "double-double precision"
+        },
         full(t.t0)
     );
-    for r in &t.rows {
-        s.push_str(&format!(
-            "{:e} & {}\\\\\n",
-            r.eps.to_f64(),
-            full(r.t / t.t0)
-        ));
-    }
-    s.push_str("\\hline\n\\end{tabular}\n\\end{center}\n");
     let marks = at_floor(t);
-    for (k, o) in t.orders.iter().enumerate() {
-        s.push_str(&format!(
-            "\\begin{{center}}\\footnotesize\n\\begin{{tabular}}{{|l|l|r|}}\n\\hline\n$\\epsilon$ & $T^{{\\text{{nf}}}}_{{{o}}}(\\epsilon)/T_0$ & $r_{{{o},\\epsilon}}$\\\\\n\\hline\n"
-        ));
-        for (j, r) in t.rows.iter().enumerate() {
+    for (j, r) in t.rows.iter().enumerate() {
+        for (k, o) in t.orders.iter().enumerate() {
             let star = if marks[j][k] { "$^*$" } else { "" };
             let rr = r.r[k].map(|x| format!("{x:.3}{star}")).unwrap_or_default();
+            let (eps, tt) = if k == 0 {
+                (format!("{:e}", r.eps.to_f64()), full(r.t / t.t0))
+            } else {
+                (String::new(), String::new())
+            };
             s.push_str(&format!(
-                "{:e} & {} & {rr}\\\\\n",
-                r.eps.to_f64(),
+                "{eps} & {tt} & {o} & {} & {rr}\\\\\n",
                 full(r.tnf[k] / t.t0)
             ));
         }
-        s.push_str("\\hline\n\\end{tabular}\n\\end{center}\n");
+        s.push_str("\\hline\n");
     }
+    s.push_str("\\end{tabular}\n\\end{center}\n");
     if marks.iter().flatten().any(|m| *m) {
         s.push_str(&format!(
             "\n\\noindent {}\n",

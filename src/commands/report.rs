@@ -100,7 +100,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         nf,
         tw,
         verdicts,
-        &periods::latex_body(table),
+        &periods::latex_body(&periods_args, table),
         list,
         verdict,
     ));

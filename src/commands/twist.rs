@@ -149,6 +149,15 @@ struct Json<'a> {
 
 /// One determinant in the paper's factored style, the polynomial factor broken over lines
 /// (four terms a line).
+/// `^{e}`, nothing for e = 1 (issue 14 item 11: `(f_1 - f_2)^1` in D6 and D10).
+fn power(e: u32) -> String {
+    if e == 1 {
+        String::new()
+    } else {
+        format!("^{{{e}}}")
+    }
+}
+
 fn latex_determinant(d: &Determinant<Param>) -> String {
     let f = d.d.factored();
     let names = ["(f_{1} + f_{2})", "(f_{1} - f_{2})"];
@@ -159,13 +168,13 @@ fn latex_determinant(d: &Determinant<Param>) -> String {
     pre.push_str(&f.content.abs().show(Style::Latex));
     for (k, &e) in f.up.iter().enumerate() {
         if e > 0 {
-            pre.push_str(&format!(" {}^{{{e}}}", names[k]));
+            pre.push_str(&format!(" {}{}", names[k], power(e)));
         }
     }
     let mut den = String::new();
     for (k, &e) in f.down.iter().enumerate() {
         if e > 0 {
-            den.push_str(&format!(" {}^{{{e}}}", names[k]));
+            den.push_str(&format!(" {}{}", names[k], power(e)));
         }
     }
     let pre = if den.is_empty() {
