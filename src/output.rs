@@ -407,6 +407,50 @@ pub fn tex_quoted_formula(s: &str) -> String {
     }
 }
 
+/// Prose with ASCII formulas in it (the statements of claims: `D4 = H4(...) =
+/// 128*(f1 + f2)^5*(...)`) for LaTeX: each piece between `, `, `: `, `; `, ` = ` and ` := `
+/// (outside parentheses) that kamnf reads as an expression with a product or a power is
+/// typeset as mathematics through [`tex_expr`]; the rest is text ([`tex_text`]).
+pub fn tex_prose(s: &str) -> String {
+    const SEPS: [&str; 5] = [" := ", " = ", ", ", ": ", "; "];
+    let mut o = String::new();
+    let mut depth = 0i32;
+    let mut start = 0;
+    let mut i = 0;
+    let piece = |p: &str, o: &mut String| {
+        let t = p.trim();
+        let formula = t.contains('*') || t.contains('^');
+        match kamnf_poly::expr::Expr::parse(t) {
+            Ok(e) if formula => {
+                o.push_str(&p[..p.len() - p.trim_start().len()]);
+                o.push_str(&format!("${}$", tex_break_points(&tex_expr(&e))));
+                o.push_str(&p[p.trim_end().len()..]);
+            }
+            _ => o.push_str(&tex_text(p)),
+        }
+    };
+    while i < s.len() {
+        let c = s.as_bytes()[i];
+        depth += match c {
+            b'(' => 1,
+            b')' => -1,
+            _ => 0,
+        };
+        if depth == 0 {
+            if let Some(sep) = SEPS.iter().find(|sep| s[i..].starts_with(**sep)) {
+                piece(&s[start..i], &mut o);
+                o.push_str(&tex_text(sep));
+                i += sep.len();
+                start = i;
+                continue;
+            }
+        }
+        i += s[i..].chars().next().map_or(1, char::len_utf8);
+    }
+    piece(&s[start..], &mut o);
+    o
+}
+
 /// A standalone document around `body`; every LaTeX output of kamnf goes through here, so
 /// that one preamble compiles them all.
 pub fn latex_document(body: &str) -> String {
@@ -454,6 +498,19 @@ mod tests {
         assert_eq!(
             tex_quoted_formula("a |b|"),
             "\\texttt{a \\textbar{}b\\textbar{}}"
+        );
+    }
+
+    /// The formulas in a claim are mathematics, its words text.
+    #[test]
+    fn formulas_in_prose() {
+        assert_eq!(
+            tex_prose("D4 = H4(w1 = omega2, w2 = omega1) = 128*(f1 + f2)^5*f2"),
+            "D4 = H4(w1 = omega2, w2 = omega1) = $128 (f_{1} + f_{2})^{5} f_{2}$"
+        );
+        assert_eq!(
+            tex_prose("so D4(t*f1) = t^11*D4; for f2 > 0"),
+            "so D4(t$\\cdot$f1) = $t^{11} D_{4}$; for f2 \\textgreater{} 0"
         );
     }
 

@@ -174,6 +174,14 @@ fn latex_glyphs_formulas_and_context() {
     let twist = kamnf(&["twist", "--order", "5", "--format", "latex"]);
     assert!(twist.contains("D_{6} = "), "{twist}");
     assert!(!twist.contains("^{1}"), "a first power printed as ^1");
+    // the formulas of the claims are mathematics, not ASCII with dots
+    assert!(
+        twist.contains(
+            "D4 = H4(w1 = omega2, w2 = omega1) = $128 (f_{1} + f_{2})^{5} (f_{1} - f_{2})^{2} ("
+        ),
+        "{twist}"
+    );
+    assert!(twist.contains("R6 = $167772160 (f_{1} - 1)^{7}"));
     let errata = kamnf(&["errata", "--format", "latex"]);
     // the paper's source is typeset, not shown verbatim; computed formulas are mathematics
     assert!(

@@ -190,7 +190,7 @@ fn latex_body(
             "\\item[{}] {}{time}: {}\n",
             if st.ok { "$\\checkmark$" } else { "$\\times$" },
             tex_text(&st.name),
-            tex_text(&st.detail)
+            crate::output::tex_prose(&st.detail)
         ));
     }
     b.push_str("\\end{itemize}\n\\section*{Normal form}\n");

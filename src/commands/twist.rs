@@ -1,7 +1,7 @@
 //! `kamnf twist`: the twist determinants D4 .. D_{2N} of step 4 of the proof of Theorem
 //! Th:KAMUWV and the certified proof that they cannot all vanish on f1 > f2 > 0.
 
-use crate::output::{json, latex_document, tex_text, Format};
+use crate::output::{json, latex_document, tex_prose, tex_text, Format};
 use crate::Outcome;
 use kamnf_poly::{MPoly, Param, Show, Style};
 use kamnf_twist::check::{check, check_conclusion, check_ids, Verdict};
@@ -221,10 +221,10 @@ pub fn latex_body(
             "\\item \\textbf{{{}}} ({}, {v}): {}\n",
             tex_text(&c.id),
             tex_text(c.evidence.kind()),
-            tex_text(&c.statement)
+            tex_prose(&c.statement)
         ));
     }
     body.push_str("\\end{enumerate}\n\\section*{Conclusion}\n");
-    body.push_str(&tex_text(&conclusion(proof, verdicts, ok)));
+    body.push_str(&tex_prose(&conclusion(proof, verdicts, ok)));
     body
 }
