@@ -44,16 +44,13 @@ fn compile(dir: &Path, name: &str, tex: &str) {
         &log[log.len().saturating_sub(3000)..]
     );
     assert!(dir.join(format!("{name}.pdf")).exists());
-    // overfull boxes wider than 20pt mean a formula runs off the page
-    for line in log.lines().filter(|l| l.starts_with("Overfull \\hbox")) {
-        let pt: f64 = line
-            .split('(')
-            .nth(1)
-            .and_then(|s| s.split("pt").next())
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(0.0);
-        assert!(pt < 20.0, "{name}.tex: {line}");
-    }
+    // an overfull box is a formula (or a word) running into the margin or off the page
+    let log = std::fs::read_to_string(dir.join(format!("{name}.log"))).unwrap();
+    let overfull: Vec<&str> = log
+        .lines()
+        .filter(|l| l.starts_with("Overfull \\hbox"))
+        .collect();
+    assert!(overfull.is_empty(), "{name}.tex: {overfull:#?}");
 }
 
 /// Eq. (HamToBeNormaled) at f1 = 3, f2 = 1, mu = 1/2 in (Q1, P1, Q2, P2), typed in as
@@ -87,11 +84,50 @@ fn every_latex_output_compiles() {
             kamnf(&["normal-form", "--order", "6", "--format", "latex"]),
         ),
         (
+            "normal_form_h16",
+            kamnf(&["normal-form", "--order", "8", "--format", "latex"]),
+        ),
+        (
             "normal_form_at",
             kamnf(&[
                 "normal-form",
                 "--at",
                 "f1=3,f2=1,mu=1/2",
+                "--format",
+                "latex",
+            ]),
+        ),
+        // the points and orders of issue 14 item 2, each of which ran off the page
+        (
+            "normal_form_at_thirds",
+            kamnf(&[
+                "normal-form",
+                "--at",
+                "f1=7/3,f2=1/5,mu=-11/13",
+                "--format",
+                "latex",
+            ]),
+        ),
+        (
+            "normal_form_at_h12",
+            kamnf(&[
+                "normal-form",
+                "--at",
+                "f1=3,f2=1,mu=1/2",
+                "--order",
+                "6",
+                "--format",
+                "latex",
+            ]),
+        ),
+        (
+            "normal_form_at_h16",
+            kamnf(&[
+                "normal-form",
+                "--at",
+                "f1=3,f2=1,mu=1/2",
+                "--order",
+                "8",
                 "--format",
                 "latex",
             ]),
@@ -129,4 +165,55 @@ fn every_latex_output_compiles() {
         compile(&dir, name, tex);
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Issue 14 items 11 and 12: glyphs that LaTeX misprints, formulas typeset as mathematics,
+/// and the context each document needs.
+#[test]
+fn latex_glyphs_formulas_and_context() {
+    let twist = kamnf(&["twist", "--order", "5", "--format", "latex"]);
+    assert!(twist.contains("D_{6} = "), "{twist}");
+    assert!(!twist.contains("^{1}"), "a first power printed as ^1");
+    // the formulas of the claims are mathematics, not ASCII with dots
+    assert!(
+        twist.contains(
+            "D4 = H4(w1 = omega2, w2 = omega1) = $128 (f_{1} + f_{2})^{5} (f_{1} - f_{2})^{2} ("
+        ),
+        "{twist}"
+    );
+    assert!(twist.contains("R6 = $167772160 (f_{1} - 1)^{7}"));
+    let errata = kamnf(&["errata", "--format", "latex"]);
+    // the paper's source is typeset, not shown verbatim; computed formulas are mathematics
+    assert!(
+        errata.contains("Printed: $H_4=8(f_1+f_2)^3\\Bigl("),
+        "{errata}"
+    );
+    assert!(
+        !errata.contains("\\textbackslash"),
+        "LaTeX source shown verbatim"
+    );
+    assert!(errata.contains("Printed: $\\frac{1}{2} (f_{1} + f_{1})$"));
+    assert!(errata.contains("Computed: $\\frac{f_{1} + f_{2}}{2}$"));
+    assert!(errata.contains("Computed: $0.999541055368733061633$"));
+    // `|` in text mode is an em dash in OT1
+    assert!(errata.contains("log2 \\textbar{}"));
+    for line in errata.lines() {
+        let text: String = line.split('$').step_by(2).collect();
+        assert!(!text.contains('|'), "a text-mode | in {line}");
+    }
+    let nf = kamnf(&["normal-form", "--format", "latex"]);
+    assert!(nf.contains("$w_j = (Q_j^2 + P_j^2)/2$"));
+    assert!(nf.contains("multiplier $4 (f_1 - f_2)(f_1 + f_2)$ is ignored"));
+    let periods = kamnf(&["periods", "--format", "latex"]);
+    assert_eq!(periods.matches("\\begin{tabular}").count(), 1, "one table");
+    for part in [
+        "$f_1 = $ $\\frac{\\sqrt{5}}{2}$",
+        "$f_2 = $ $1$",
+        "$\\mu = $ $",
+        "$q_0 = $ $(",
+        "$p_0 = $ $(",
+        "integrated in f64 (double precision)",
+    ] {
+        assert!(periods.contains(part), "{part} missing from:\n{periods}");
+    }
 }

@@ -1,22 +1,18 @@
 //! `kamnf normal-form`: H2, H4, ..., H_{2N} of eq. (HamToBeNormaled).
 
 use super::style::collected;
-use crate::output::{json, latex_document, Format};
+use crate::output::{json, latex_document, tex_break_points, tex_flow, Format};
 use crate::progress::Progress;
 use crate::Outcome;
-use kamnf_birkhoff::invariant_route::consolidate::{even_hamiltonian, symbolic_fast, to_param};
-use kamnf_birkhoff::invariant_route::reversible;
-use kamnf_birkhoff::invariant_route::route::w_vars;
+use kamnf_birkhoff::invariant_route::consolidate::{symbolic_fast, symbolic_fast_with};
 use kamnf_birkhoff::invariant_route::route::{normal_form, paper_omegas, CONVENTION, MAX_ORDER};
 use kamnf_birkhoff::invariant_route::scalar::Params;
-use kamnf_birkhoff::normal_form::Generators;
 use kamnf_birkhoff::NormalForm;
 use kamnf_poly::mpoly::latex_name;
-use kamnf_poly::{CdPoly, MPoly, Param, Rat, Ring, Show, Style};
+use kamnf_poly::{MPoly, Param, Rat, Ring, Show, Style};
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 use std::io::IsTerminal;
-use std::sync::atomic::{AtomicU32, Ordering};
 
 #[derive(clap::Args, Clone, Debug)]
 #[command(
@@ -99,36 +95,14 @@ pub fn symbolic_with_progress(n: u32, what: &str) -> Result<NormalForm<Param>, S
         return symbolic_fast(n).map_err(|e| e.to_string());
     }
     let bar = Progress::orders(what, 2, n);
-    symbolic_counting(n, |k| bar.at_order(2, k))
+    let nf = symbolic_fast_with(n, false, &mut on_order(|k| bar.at_order(2, k)));
+    nf.map_err(|e| e.to_string())
 }
 
-/// [`symbolic_fast`] step for step (kamnf-birkhoff's consolidated route, the same calls), with
-/// `on_order(k)` as order k = 2..=N starts: the route divides by (omega1 - omega2)/F twice per
-/// order, first for the generating function, and that division is ours to pass. The
-/// computation is not changed; the test below compares the two.
-fn symbolic_counting(n: u32, on_order: impl Fn(u32)) -> Result<NormalForm<Param>, String> {
-    let h = even_hamiltonian(n);
-    let w = [1, 1, 1, 0, 0];
-    let parts: Vec<CdPoly> = (0..=n)
-        .map(|d| CdPoly::from_rat(&h.weighted_part(&w, d as u64)))
-        .collect();
-    let calls = AtomicU32::new(0);
-    let (h, _) = reversible::normalize(&parts, |p| {
-        let c = calls.fetch_add(1, Ordering::Relaxed);
-        if c.is_multiple_of(2) {
-            on_order(2 + c / 2);
-        }
-        // (omega1 - omega2)/F = 4 G^2 = 4
-        p.scale_frac(1, 4)
-    });
-    let p = Params::symbolic();
-    Ok(NormalForm {
-        order: n,
-        omega: vec![p.omega1(), p.omega2().neg()],
-        actions: w_vars(),
-        h: to_param(&h).map_err(|e| e.to_string())?,
-        generators: Generators::None,
-    })
+/// The engine's "order k of n is complete" as "order k + 1 is being computed" (the bar's
+/// message), up to n.
+fn on_order(mut at: impl FnMut(u32)) -> impl FnMut(u32, u32) {
+    move |done, of| at((done + 1).min(of))
 }
 
 fn check_order(n: u32) -> Result<(), String> {
@@ -316,11 +290,10 @@ pub fn render<S: Show + Ring>(
 pub fn latex_body<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>) -> String {
     let mut body = String::new();
     for k in 1..=nf.order as usize {
-        body.push_str(&format!(
-            "\\begin{{align*}}\nH_{{{}}} = {}\n\\end{{align*}}\n",
-            2 * k,
-            latex_part(&nf.h[k])
-        ));
+        body.push_str(&tex_flow(&latex_part(
+            &format!("H_{{{}}} = ", 2 * k),
+            &nf.h[k],
+        )));
     }
     let what = match at {
         None => "symbolic in $f_1, f_2, \\mu$".to_string(),
@@ -333,22 +306,28 @@ pub fn latex_body<S: Show + Ring>(nf: &NormalForm<S>, at: Option<&Params<Rat>>) 
     };
     format!(
         "\\noindent Normal form of eq.~(HamToBeNormaled) through $H_{{{}}}$, {what}. \
-         $\\omega_1 = {}$, $\\omega_2 = {}$.\n{body}",
+         $\\omega_1 = {}$, $\\omega_2 = {}$. \
+         The actions are $w_j = (Q_j^2 + P_j^2)/2$ in the coordinates $(Q_1, P_1, Q_2, P_2)$ of \
+         the paper's linear normal form, treated with the canonical bracket: the symplectic \
+         multiplier $4 (f_1 - f_2)(f_1 + f_2)$ is ignored, as in the paper, so that \
+         $H_2 = \\omega_1 w_1 - \\omega_2 w_2$.\n{body}",
         2 * nf.order,
         paper_omegas(nf).0.show(Style::Latex),
         paper_omegas(nf).1.show(Style::Latex)
     )
 }
 
-/// One H_{2k} in LaTeX; symbolic parts get the paper's common factor and collected
-/// coefficients, one term (and one power of mu) a line; numeric ones print as they are.
-fn latex_part<S: Show + Ring>(p: &MPoly<S>) -> String {
+/// One H_{2k} in LaTeX as the paragraphs of [`tex_flow`], `lead` (`H_{8} = `) first:
+/// symbolic parts get the paper's common factor and collected coefficients, one term a
+/// paragraph and one power of mu a line; numeric ones are one sum that breaks between terms.
+fn latex_part<S: Show + Ring>(lead: &str, p: &MPoly<S>) -> Vec<String> {
     let any: &dyn std::any::Any = p;
     let Some(pp) = any.downcast_ref::<MPoly<Param>>() else {
-        return format!("&{}", p.to_latex());
+        return vec![format!("{lead}{}", tex_break_points(&p.to_latex()))];
     };
     let common = Param::common_factor(pp.coeffs());
-    let mut lines = Vec::new();
+    let mut paras = Vec::new();
+    let mut short = Vec::new();
     for (i, (e, c)) in pp.terms().enumerate() {
         let inner = c.div(&common).expect("the common factor divides");
         let col = collected(&inner, Style::Latex);
@@ -372,45 +351,46 @@ fn latex_part<S: Show + Ring>(p: &MPoly<S>) -> String {
             (_, true) => "- ",
         };
         if col.lines.len() == 1 {
-            lines.push(format!("&{sign}{} {mono}", col.lines[0]));
+            short.push(format!("{sign}{} {mono}", col.lines[0]));
+            paras.push(format!(
+                "{sign}{}",
+                tex_break_points(&format!("{} {mono}", col.lines[0]))
+            ));
         } else {
-            lines.push(format!("&{sign}\\bigl({}", col.lines[0]));
-            for l in &col.lines[1..col.lines.len() - 1] {
-                lines.push(format!("&\\qquad {l}"));
-            }
-            lines.push(format!(
-                "&\\qquad {}\\bigr) {mono}",
-                col.lines[col.lines.len() - 1]
+            paras.push(format!(
+                "{sign}\\bigl({}\\bigr) {mono}",
+                tex_break_points(&col.lines.join("\n"))
             ));
         }
     }
-    // a short part (every coefficient on one line, few terms) stays on one line
-    if lines.len() == pp.len() && pp.len() <= 3 {
-        let joined: Vec<String> = lines
-            .iter()
-            .map(|l| l.trim_start_matches('&').to_string())
-            .collect();
-        lines = vec![format!("&{}", joined.join(" "))];
+    // a short part (every coefficient on one line, few terms) is one sum
+    if short.len() == pp.len() && pp.len() <= 3 {
+        paras = vec![tex_break_points(&short.join(" "))];
     }
-    let last = lines.len() - 1;
-    lines[last].push_str("\\Bigr)");
-    lines[0] = format!("{} \\Bigl({}", common.show(Style::Latex), lines[0]);
-    lines.join("\\\\\n")
+    // later terms lead with their sign, as binary operators
+    for p in paras.iter_mut().skip(1) {
+        p.insert_str(0, "{}");
+    }
+    let last = paras.len() - 1;
+    paras[last].push_str("\\Bigr)");
+    paras[0] = format!("{lead}{} \\Bigl({}", common.show(Style::Latex), paras[0]);
+    paras
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// The route with the order callback is the route: same H, every order reported once.
+    /// What the bar is shown: orders 2..=N as each starts, N again as the route ends, and
+    /// the engine's result is [`symbolic_fast`]'s.
     #[test]
-    fn the_counted_route_is_symbolic_fast() {
-        let seen = std::sync::Mutex::new(Vec::new());
-        let a = symbolic_counting(5, |k| seen.lock().unwrap().push(k)).unwrap();
+    fn the_bar_follows_the_orders_of_symbolic_fast() {
+        let mut seen = Vec::new();
+        let a = symbolic_fast_with(5, false, &mut on_order(|k| seen.push(k))).unwrap();
         let b = symbolic_fast(5).unwrap();
         assert_eq!(a.h, b.h);
         assert_eq!(a.omega, b.omega);
-        assert_eq!(*seen.lock().unwrap(), vec![2, 3, 4, 5]);
+        assert_eq!(seen, vec![2, 3, 4, 5, 5]);
     }
 
     #[test]

@@ -100,17 +100,14 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         nf,
         tw,
         verdicts,
-        &periods::latex_body(table),
+        &periods::latex_body(&periods_args, table),
         list,
         verdict,
     ));
     if let Some(dir) = &a.out {
-        std::fs::create_dir_all(dir).map_err(|e| format!("--out {}: {e}", dir.display()))?;
-        kamnf_plot::save_both(&periods::plot(table), dir, "periods")?;
+        crate::output::save_figure_both(&periods::plot(table), dir, "periods")?;
         for (name, body) in [("report.tex", &tex), ("report.json", &json(&value))] {
-            let path = dir.join(name);
-            std::fs::write(&path, body)
-                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            crate::output::write_file(&dir.join(name), body.as_bytes())?;
         }
     }
     let text = match a.format {
@@ -193,7 +190,7 @@ fn latex_body(
             "\\item[{}] {}{time}: {}\n",
             if st.ok { "$\\checkmark$" } else { "$\\times$" },
             tex_text(&st.name),
-            tex_text(&st.detail)
+            crate::output::tex_prose(&st.detail)
         ));
     }
     b.push_str("\\end{itemize}\n\\section*{Normal form}\n");

@@ -1,7 +1,7 @@
 //! `kamnf twist`: the twist determinants D4 .. D_{2N} of step 4 of the proof of Theorem
 //! Th:KAMUWV and the certified proof that they cannot all vanish on f1 > f2 > 0.
 
-use crate::output::{json, latex_document, tex_text, Format};
+use crate::output::{json, latex_document, tex_prose, tex_text, Format};
 use crate::Outcome;
 use kamnf_poly::{MPoly, Param, Show, Style};
 use kamnf_twist::check::{check, check_conclusion, check_ids, Verdict};
@@ -30,8 +30,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     check_order(a.order).map_err(|e| format!("--{e}"))?;
     let t = prove(a.order).map_err(|e| e.to_string())?;
     if let Some(path) = &a.proof {
-        std::fs::write(path, t.proof.to_json())
-            .map_err(|e| format!("cannot write the proof to {}: {e}", path.display()))?;
+        crate::output::write_file(path, t.proof.to_json().as_bytes())?;
     }
     let verdicts = check(&t.proof);
     let ok = holds(&t.proof, &verdicts);
@@ -150,6 +149,15 @@ struct Json<'a> {
 
 /// One determinant in the paper's factored style, the polynomial factor broken over lines
 /// (four terms a line).
+/// `^{e}`, nothing for e = 1 (issue 14 item 11: `(f_1 - f_2)^1` in D6 and D10).
+fn power(e: u32) -> String {
+    if e == 1 {
+        String::new()
+    } else {
+        format!("^{{{e}}}")
+    }
+}
+
 fn latex_determinant(d: &Determinant<Param>) -> String {
     let f = d.d.factored();
     let names = ["(f_{1} + f_{2})", "(f_{1} - f_{2})"];
@@ -160,13 +168,13 @@ fn latex_determinant(d: &Determinant<Param>) -> String {
     pre.push_str(&f.content.abs().show(Style::Latex));
     for (k, &e) in f.up.iter().enumerate() {
         if e > 0 {
-            pre.push_str(&format!(" {}^{{{e}}}", names[k]));
+            pre.push_str(&format!(" {}{}", names[k], power(e)));
         }
     }
     let mut den = String::new();
     for (k, &e) in f.down.iter().enumerate() {
         if e > 0 {
-            den.push_str(&format!(" {}^{{{e}}}", names[k]));
+            den.push_str(&format!(" {}{}", names[k], power(e)));
         }
     }
     let pre = if den.is_empty() {
@@ -213,10 +221,10 @@ pub fn latex_body(
             "\\item \\textbf{{{}}} ({}, {v}): {}\n",
             tex_text(&c.id),
             tex_text(c.evidence.kind()),
-            tex_text(&c.statement)
+            tex_prose(&c.statement)
         ));
     }
     body.push_str("\\end{enumerate}\n\\section*{Conclusion}\n");
-    body.push_str(&tex_text(&conclusion(proof, verdicts, ok)));
+    body.push_str(&tex_prose(&conclusion(proof, verdicts, ok)));
     body
 }
