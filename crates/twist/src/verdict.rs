@@ -74,6 +74,23 @@ impl Theorem {
     }
 }
 
+/// The theorem of a verdict decided by the determinant `indices[first]` (Arnold's for D4, its
+/// higher-order form past it), and the clause naming the vanishing ones before it.
+fn decisive(indices: &[u32], first: usize, sep: &str, tail: &str) -> (Theorem, String) {
+    let theorem = if indices[first] == 4 {
+        Theorem::Arnold
+    } else {
+        Theorem::ArnoldMoser
+    };
+    let vanishing = if first == 0 {
+        String::new()
+    } else {
+        let names: Vec<String> = indices[..first].iter().map(|i| format!("D{i}")).collect();
+        format!("{}{tail}", names.join(sep))
+    };
+    (theorem, vanishing)
+}
+
 /// A floating twist determinant: its value, and whether it is distinguishable from 0 at the
 /// normal form's certified accuracy.
 #[derive(Clone, Debug, PartialEq)]
@@ -154,23 +171,8 @@ pub fn verdict_float<R: Ring + ToF64>(
         };
     };
     let d = &dets[first];
-    let theorem = if d.index == 4 {
-        Theorem::Arnold
-    } else {
-        Theorem::ArnoldMoser
-    };
-    let vanishing = if first == 0 {
-        String::new()
-    } else {
-        format!(
-            "{} vanish to the accuracy and ",
-            dets[..first]
-                .iter()
-                .map(|d| format!("D{}", d.index))
-                .collect::<Vec<_>>()
-                .join(", ")
-        )
-    };
+    let indices: Vec<u32> = dets.iter().map(|d| d.index).collect();
+    let (theorem, vanishing) = decisive(&indices, first, ", ", " vanish to the accuracy and ");
     Verdict {
         status: Status::Stable,
         theorem: Some(theorem),
@@ -252,24 +254,8 @@ pub fn verdict(nf: &NormalForm<Rat>, dets: &[Determinant<Rat>]) -> Verdict {
         };
     };
     let d = &dets[first];
-    let k = d.index / 2;
-    let theorem = if k == 2 {
-        Theorem::Arnold
-    } else {
-        Theorem::ArnoldMoser
-    };
-    let vanishing = if first == 0 {
-        String::new()
-    } else {
-        format!(
-            "{} = 0 and ",
-            dets[..first]
-                .iter()
-                .map(|d| format!("D{}", d.index))
-                .collect::<Vec<_>>()
-                .join(" = ")
-        )
-    };
+    let indices: Vec<u32> = dets.iter().map(|d| d.index).collect();
+    let (theorem, vanishing) = decisive(&indices, first, " = ", " = 0 and ");
     Verdict {
         status: Status::Stable,
         theorem: Some(theorem),

@@ -486,21 +486,8 @@ mod tests {
     use super::*;
     use crate::{Field, Rat, Ring};
 
-    /// The exact rational value of a double.
     fn exact(x: f64) -> Rat {
-        if x == 0.0 {
-            return Rat::zero();
-        }
-        let bits = x.to_bits();
-        let exp = ((bits >> 52) & 0x7ff) as i64;
-        let frac = (bits & ((1u64 << 52) - 1)) as i64;
-        let (m, e) = if exp == 0 {
-            (frac, -1074)
-        } else {
-            (frac | (1 << 52), exp - 1075)
-        };
-        let m = if x < 0.0 { -m } else { m };
-        Rat::from(m).mul(&Rat::from(2).powi(e).unwrap())
+        crate::real::exact_rat(x)
     }
     fn exact_dd(x: DD) -> Rat {
         exact(x.hi).add(&exact(x.lo))
