@@ -484,7 +484,7 @@ impl Real for DD {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Field, Rat, Ring};
+    use crate::{Field, Rat};
 
     fn exact(x: f64) -> Rat {
         crate::real::exact_rat(x)
