@@ -222,3 +222,36 @@ fn a_general_hamiltonian_typed_in_is_computed() {
     assert!((sorted[1] - 6f64.sqrt()).abs() < 1e-14, "{w:?}");
     assert_eq!(v["verdict"]["theorem"], "dirichlet");
 }
+
+#[test]
+fn the_pendulum_and_a_three_frequency_resonance() {
+    // the pendulum p^2/2 - cos q: E(I) = I - I^2/16 - I^3/256 - 5 I^4/8192 + ..., the inverse of
+    // the action integral I(E) = (1/2 pi) \oint p dq (the I^4 coefficient was checked by
+    // quadrature of that integral at I = 1e-3 and 2e-3 to 40 digits: -0.00061048, -0.00061060,
+    // tending to -5/8192 = -0.00061035), exactly
+    let v = json(&[
+        "birkhoff",
+        "--hamiltonian",
+        "p1^2/2 - cos(q1)",
+        "--order",
+        "4",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["precision"], "exact");
+    let coeff = |k: &str| v["H"][k][0]["coeff"].as_str().unwrap().to_string();
+    assert_eq!(
+        [coeff("2"), coeff("4"), coeff("6"), coeff("8")],
+        ["1", "-1/16", "-1/256", "-5/8192"]
+    );
+    assert_eq!(v["verdict"]["theorem"], "dirichlet");
+    // omega = (1, 2, 3): 1 + 2 - 3 = 0, and q1 q2 q3 has that resonant term at degree 3
+    let e = assert_one_line_error(&[
+        "birkhoff",
+        "--hamiltonian",
+        "(q1^2+p1^2)/2 + (q2^2+p2^2) + 3*(q3^2+p3^2)/2 + q1*q2*q3",
+        "--order",
+        "2",
+    ]);
+    assert!(e.contains("resonant term") && e.contains("degree 3"), "{e}");
+}

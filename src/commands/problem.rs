@@ -142,10 +142,11 @@ fn poly_text<K: Print>(p: &MPoly<K>) -> String {
                     }
                 })
                 .collect();
-            if mono.is_empty() {
-                c.print()
-            } else {
-                format!("{}*{}", c.print(), mono.join("*"))
+            match (mono.is_empty(), c.print().as_str()) {
+                (true, c) => c.to_string(),
+                (false, "1") => mono.join("*"),
+                (false, "-1") => format!("-{}", mono.join("*")),
+                (false, c) => format!("{c}*{}", mono.join("*")),
             }
         })
         .collect::<Vec<_>>()
@@ -157,11 +158,30 @@ fn poly_text<K: Print>(p: &MPoly<K>) -> String {
 struct Decided {
     lines: Vec<String>,
     json: Map<String, Value>,
-    stable_mark: &'static str,
+}
+
+/// One degree of freedom: H2 = omega I is definite, so the energy is a Lyapunov function.
+fn one_dof(omega: f64) -> Decided {
+    let kind = if omega > 0.0 { "minimum" } else { "maximum" };
+    let statement = format!(
+        "Lyapunov stable by Dirichlet's theorem: one degree of freedom with omega != 0, so the quadratic part is definite, 0 is a strict local {kind} of H and the energy is a Lyapunov function"
+    );
+    let mut json = Map::new();
+    json.insert(
+        "verdict".into(),
+        j!({"status": "stable", "theorem": "dirichlet", "statement": statement}),
+    );
+    Decided {
+        lines: vec![String::new(), format!("✓ {statement}")],
+        json,
+    }
 }
 
 fn decide_exact(s: &Solution<Rat>) -> Result<Decided, String> {
     let n = s.nf.degrees_of_freedom();
+    if n == 1 {
+        return Ok(one_dof(kamnf_poly::ToF64::to_f64(&s.nf.omega[0])));
+    }
     let mut lines = Vec::new();
     let mut out = Map::new();
     if n == 2 {
@@ -185,19 +205,11 @@ fn decide_exact(s: &Solution<Rat>) -> Result<Decided, String> {
         };
         lines.push(String::new());
         lines.push(format!("{mark} {}", v.statement));
-        Ok(Decided {
-            lines,
-            json: out,
-            stable_mark: mark,
-        })
+        Ok(Decided { lines, json: out })
     } else {
         let v = verdict_n(&s.nf).map_err(|e| e.to_string())?;
         n_lines(&mut lines, &mut out, &v);
-        Ok(Decided {
-            lines,
-            json: out,
-            stable_mark: "",
-        })
+        Ok(Decided { lines, json: out })
     }
 }
 
@@ -241,6 +253,9 @@ fn status(stable: bool) -> &'static str {
 
 fn decide_float<K: Print>(s: &Solution<K>) -> Result<Decided, String> {
     let n = s.nf.degrees_of_freedom();
+    if n == 1 {
+        return Ok(one_dof(s.nf.omega[0].to_f64()));
+    }
     let digits = s.digits.unwrap_or(0.0);
     let mut lines = Vec::new();
     let mut out = Map::new();
@@ -280,11 +295,7 @@ fn decide_float<K: Print>(s: &Solution<K>) -> Result<Decided, String> {
             if stable { "✓" } else { "?" },
             v.statement
         ));
-        Ok(Decided {
-            lines,
-            json: out,
-            stable_mark: "",
-        })
+        Ok(Decided { lines, json: out })
     } else {
         let rel = 10f64.powf(-digits);
         let u = match s.precision {
@@ -293,11 +304,7 @@ fn decide_float<K: Print>(s: &Solution<K>) -> Result<Decided, String> {
         };
         let v = verdict_n_float(&s.nf, rel, u).map_err(|e| e.to_string())?;
         n_lines(&mut lines, &mut out, &v);
-        Ok(Decided {
-            lines,
-            json: out,
-            stable_mark: "",
-        })
+        Ok(Decided { lines, json: out })
     }
 }
 
@@ -451,7 +458,6 @@ fn print<K: Decide>(
                 out.push_str(l);
                 out.push('\n');
             }
-            let _ = decided.stable_mark;
             if s.digits.is_none() {
                 out.push_str(&format!("✓ certificate: {}\n", s.check));
             }

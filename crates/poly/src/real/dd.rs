@@ -535,11 +535,11 @@ mod tests {
 
     #[test]
     fn sqrt5_over_2() {
-        let f1 = DD::from_f64(5.0).sqrt() / DD::from_f64(2.0);
-        // 4 (f1 - 1)(f1 + 1) = 1 to working precision
-        let m = DD::from_f64(4.0) * (f1 - DD::from_f64(1.0)) * (f1 + DD::from_f64(1.0));
+        let a = DD::from_f64(5.0).sqrt() / DD::from_f64(2.0);
+        // 4 (a - 1)(a + 1) = 1 to working precision
+        let m = DD::from_f64(4.0) * (a - DD::from_f64(1.0)) * (a + DD::from_f64(1.0));
         assert!((m - DD::from_f64(1.0)).abs().to_f64() < 1e-31);
-        assert_eq!(f1.to_fixed(30), "1.118033988749894848204586834366");
+        assert_eq!(a.to_fixed(30), "1.118033988749894848204586834366");
     }
 
     /// A 40-digit decimal reference (computed with mpmath at 400 bits) as an exact rational.
