@@ -194,15 +194,6 @@ pub fn bracket_with<C: ComplexField>(
     acc.scale(&C::from_i64(2).mul(&C::i()))
 }
 
-/// The 2-degree-of-freedom normal form of [`normalize`]: `h[d]` is the part of degree d in
-/// (Q, P), as a polynomial in (I1, I2) (variables "w1", "w2"); odd d give zero.
-#[derive(Clone, Debug)]
-pub struct BirkhoffNormalForm<C> {
-    pub h: Vec<MPoly<C>>,
-    /// Generating functions in (x1, y1, x2, y2), by degree.
-    pub g: Vec<MPoly<C>>,
-}
-
 /// The first resonant term met: the monomial `prod x_j^a_j y_j^b_j` (not a function of the
 /// actions, yet with divisor `i k . omega`, `k = a - b`, zero or below the floating tolerance)
 /// that no Birkhoff transformation removes, and its degree. The degrees are normalised in
@@ -610,90 +601,23 @@ pub fn normalize_real<C: ComplexField>(
     normalize_n(&hc, &o, &m, max_degree)
 }
 
-/// Normalises `h` (in Q1, P1, Q2, P2) through degree `max_degree`, for
-/// `H2 = omega1 I1 - omega2 I2`; a resonant term is an error naming it (see
-/// [`normalize_until_resonance`] for where it stops).
-pub fn normalize<C: ComplexField>(
-    h: &MPoly<C>,
-    omega1: &C,
-    omega2: &C,
+/// [`normalize_real`], stopping with an error at a resonant term: the normal form, in the
+/// actions, of a real Hamiltonian whose every resonant term vanishes (the second routes of the
+/// paper's normal form).
+pub fn normalize_strict<C: ComplexField>(
+    h: &MPoly<C::Real>,
+    omega: &[C::Real],
     max_degree: u32,
-) -> Result<BirkhoffNormalForm<C>, Error> {
-    let (nf, blocked) = normalize_until_resonance(h, omega1, omega2, max_degree)?;
-    match blocked {
-        None => Ok(nf),
-        Some(r) => Err(Error::DivisionByZero(format!(
+) -> Result<NormalForm<C::Real>, Error> {
+    let nf: ComplexNormalForm<C> = normalize_real(h, omega, &[], max_degree)?;
+    if let Some(r) = &nf.blocked {
+        return Err(Error::DivisionByZero(format!(
             "resonant term {} at degree {}",
             show_xy(&r.exponents),
             r.degree
-        ))),
+        )));
     }
-}
-
-/// Like [`normalize`], but a resonant term ends the computation instead of failing it: the
-/// normal form is returned through degree `blocked.degree - 1` (parts above are not normal),
-/// together with the term that blocked it. The 2-degree-of-freedom form of [`normalize_n`]
-/// with `omega = [omega1, -omega2]`, parts indexed by degree in (Q, P), actions named w1, w2.
-pub fn normalize_until_resonance<C: ComplexField>(
-    h: &MPoly<C>,
-    omega1: &C,
-    omega2: &C,
-    max_degree: u32,
-) -> Result<(BirkhoffNormalForm<C>, Option<ResonantTerm>), Error> {
-    let wv = Vars::new(&["w1", "w2"]).expect("valid names");
-    let omega = [omega1.clone(), omega2.neg()];
-    let core = normalize_core(h, &omega, None, max_degree, &wv)?;
-    Ok((
-        BirkhoffNormalForm {
-            h: core.by_degree,
-            g: core.gens,
-        },
-        core.blocked,
-    ))
-}
-
-/// Exact normal form at a rational point: coefficients real by construction, checked.
-pub fn normalize_rational(
-    h: &MPoly<Rat>,
-    omega1: &Rat,
-    omega2: &Rat,
-    max_degree: u32,
-) -> Result<Vec<MPoly<Rat>>, Error> {
-    let hg = h.map_coeffs(|c| Gauss::from_rat(c.clone()));
-    let nf = normalize(
-        &hg,
-        &Gauss::from_rat(omega1.clone()),
-        &Gauss::from_rat(omega2.clone()),
-        max_degree,
-    )?;
-    nf.h.iter()
-        .map(|p| {
-            if p.coeffs().iter().all(|c| c.is_real()) {
-                Ok(p.map_coeffs(|c| c.re.clone()))
-            } else {
-                Err(Error::DivisionByZero(
-                    "complex coefficient in the normal form of a real Hamiltonian".into(),
-                ))
-            }
-        })
-        .collect()
-}
-
-/// The same in floating point.
-pub fn normalize_f64(
-    h: &MPoly<f64>,
-    omega1: f64,
-    omega2: f64,
-    max_degree: u32,
-) -> Result<Vec<MPoly<f64>>, Error> {
-    let hc = h.map_coeffs(|c| C64::new(*c, 0.0));
-    let nf = normalize(
-        &hc,
-        &C64::new(omega1, 0.0),
-        &C64::new(omega2, 0.0),
-        max_degree,
-    )?;
-    Ok(nf.h.iter().map(|p| p.map_coeffs(|c| c.re)).collect())
+    nf.to_real()
 }
 
 #[cfg(test)]
@@ -707,22 +631,25 @@ mod tests {
     #[test]
     fn a_resonance_stops_the_normalisation_at_its_degree() {
         let v = Vars::new(&["Q1", "P1", "Q2", "P2"]).unwrap();
-        let g = |s: &str| {
-            parse_mpoly(&v, s)
-                .unwrap()
-                .map_coeffs(|c| Gauss::from_rat(c.clone()))
-        };
-        let r = |s: &str| Gauss::from_rat(s.parse().unwrap());
-        let h = g("(Q1^2+P1^2) - (Q2^2+P2^2)/2 + Q1*Q2^2 - Q1*P2^2");
-        // H2 = 2 I1 - I2: omega1 = 2, omega2 = 1 in the engine's convention
-        let (nf, blocked) = normalize_until_resonance(&h, &r("2"), &r("1"), 6).unwrap();
-        assert_eq!(blocked.as_ref().map(|b| b.degree), Some(3), "{blocked:?}");
-        assert_eq!(nf.h.len(), 3);
-        assert!(normalize(&h, &r("2"), &r("1"), 6).is_err());
-        // non-resonant through degree 6: the same as the plain normalisation
-        let h = g("(Q1^2+P1^2)/2 - 3/10*(Q2^2+P2^2) + Q1*Q2^2 + Q1^4");
-        let (nf, blocked) = normalize_until_resonance(&h, &r("1"), &r("3/5"), 6).unwrap();
-        assert_eq!(blocked, None);
-        assert_eq!(nf.h, normalize(&h, &r("1"), &r("3/5"), 6).unwrap().h);
+        let q = |s: &str| parse_mpoly(&v, s).unwrap();
+        let r = |s: &str| -> Rat { s.parse().unwrap() };
+        let h = q("(Q1^2+P1^2) - (Q2^2+P2^2)/2 + Q1*Q2^2 - Q1*P2^2");
+        // H2 = 2 I1 - I2: the resonance omega1 + 2 omega2 = 0 of x1 y2^2 blocks degree 3
+        let nf: ComplexNormalForm<Gauss> = normalize_real(&h, &[r("2"), r("-1")], &[], 6).unwrap();
+        assert_eq!(
+            nf.blocked.as_ref().map(|b| b.degree),
+            Some(3),
+            "{:?}",
+            nf.blocked
+        );
+        assert_eq!(nf.order, 1);
+        assert!(normalize_strict::<Gauss>(&h, &[r("2"), r("-1")], 6).is_err());
+        // non-resonant through degree 6: the same as the strict normalisation
+        let h = q("(Q1^2+P1^2)/2 - 3/10*(Q2^2+P2^2) + Q1*Q2^2 + Q1^4");
+        let nf: ComplexNormalForm<Gauss> =
+            normalize_real(&h, &[r("1"), r("-3/5")], &[], 6).unwrap();
+        assert_eq!(nf.blocked, None);
+        let strict = normalize_strict::<Gauss>(&h, &[r("1"), r("-3/5")], 6).unwrap();
+        assert_eq!(nf.to_real().unwrap().h, strict.h);
     }
 }

@@ -30,9 +30,9 @@
 //! ```
 
 use crate::complex_birkhoff;
-use crate::normal_form::{Generators, NormalForm};
+use crate::normal_form::NormalForm;
 use kamnf_poly::parse::{parse, Target};
-use kamnf_poly::{Error, Field, Gauss, Int, MPoly, Rat, Ring, Show, Style, Vars};
+use kamnf_poly::{Error, Field, Gauss, Int, MPoly, Rat, Ring, Vars};
 use std::fmt;
 use std::sync::Arc;
 
@@ -458,54 +458,22 @@ pub fn frequencies(h2: &MPoly<Rat>) -> Result<[Rat; 2], UserError> {
     Ok([out[0].clone(), out[1].clone()])
 }
 
-/// The normal form through H_{2N} with [`complex_birkhoff::normalize_until_resonance`] over
-/// Q(i).
-///
-/// The engine's convention is `H2 = omega1 (Q1^2+P1^2)/2 - omega2 (Q2^2+P2^2)/2`, so it is
-/// called with `(a1, -a2)`; its removed monomial `x1^a y1^b x2^c y2^d` then has the divisor
+/// The normal form through H_{2N} by [`complex_birkhoff::normalize_real`] over Q(i), with
+/// `omega = [a1, a2]`: a removed monomial `x1^a y1^b x2^c y2^d` has the divisor
 /// `i (a1 (a-b) + a2 (c-d))`, zero exactly on the resonances `k1 a1 + k2 a2 = 0`.
 pub fn normal_form(h: &UserHamiltonian) -> Result<NormalForm<Rat>, UserError> {
-    let hg = h.h.map_coeffs(|c| Gauss::from_rat(c.clone()));
-    let (nf, blocked) = complex_birkhoff::normalize_until_resonance(
-        &hg,
-        &Gauss::from_rat(h.omega1.clone()),
-        &Gauss::from_rat(h.omega2.neg()),
+    let nf: complex_birkhoff::ComplexNormalForm<Gauss> = complex_birkhoff::normalize_real(
+        &h.h,
+        &[h.omega1.clone(), h.omega2.clone()],
+        &[],
         2 * h.order,
     )
     .map_err(|e| UserError::Engine(e.to_string()))?;
-    if let Some(term) = blocked {
+    if let Some(term) = &nf.blocked {
         return Err(resonance_error(h, term.degree));
     }
-    let av = action_vars();
-    let mut parts = Vec::new();
-    for k in 0..=h.order as usize {
-        let p = &nf.h[2 * k];
-        if let Some((e, c)) = p.terms().find(|(_, c)| !c.im.is_zero()) {
-            return Err(UserError::Engine(format!(
-                "complex coefficient {} of w1^{} w2^{} in H{}",
-                c.show(Style::Text),
-                e[0],
-                e[1],
-                2 * k
-            )));
-        }
-        parts.push(
-            MPoly::from_terms(&av, p.terms().map(|(e, c)| (e, c.re.clone())))
-                .map_err(|e| UserError::Engine(e.to_string()))?,
-        );
-    }
-    for d in (1..=h.order as usize).map(|k| 2 * k - 1) {
-        if !nf.h[d].is_zero() {
-            return Err(UserError::Engine(format!("odd degree {d} survived")));
-        }
-    }
-    Ok(NormalForm {
-        order: h.order,
-        omega: vec![h.omega1.clone(), h.omega2.clone()],
-        actions: av,
-        h: parts,
-        generators: Generators::Complex(nf.g),
-    })
+    nf.to_normal_form()
+        .map_err(|e| UserError::Engine(e.to_string()))
 }
 
 /// The error for a resonant term first met at degree `degree` (every lower degree is in

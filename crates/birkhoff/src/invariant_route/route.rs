@@ -8,7 +8,7 @@ use crate::invariant_route::lie_series::normalize;
 use crate::invariant_route::linear::hamiltonian_qp;
 use crate::invariant_route::scalar::{Params, Scalar};
 use crate::normal_form::{Generators, NormalForm};
-use kamnf_poly::{Error, MPoly, Param, Rat, Ring, Vars};
+use kamnf_poly::{Error, Gauss, MPoly, Param, Rat, Ring, Vars, C64};
 use std::sync::Arc;
 
 /// The largest order N (normal form through H_{2N}) the command line accepts; packed
@@ -96,16 +96,26 @@ pub fn symbolic(n: u32) -> Result<NormalForm<Param>, Error> {
 pub fn second_route(p: &Params<Rat>, n: u32) -> Result<Vec<MPoly<Rat>>, Error> {
     check_order(n)?;
     let h = hamiltonian_qp(p, n)?;
-    let parts = complex_birkhoff::normalize_rational(&h, &p.omega1(), &p.omega2(), 2 * n)?;
-    Ok((0..=n as usize).map(|k| parts[2 * k].clone()).collect())
+    let nf =
+        complex_birkhoff::normalize_strict::<Gauss>(&h, &[p.omega1(), p.omega2().neg()], 2 * n)?;
+    in_w(&nf.h)
 }
 
 /// The second route in floating point.
 pub fn second_route_f64(p: &Params<f64>, n: u32) -> Result<Vec<MPoly<f64>>, Error> {
     check_order(n)?;
     let h = hamiltonian_qp(p, n)?;
-    let parts = complex_birkhoff::normalize_f64(&h, p.omega1(), p.omega2(), 2 * n)?;
-    Ok((0..=n as usize).map(|k| parts[2 * k].clone()).collect())
+    let nf = complex_birkhoff::normalize_strict::<C64>(&h, &[p.omega1(), -p.omega2()], 2 * n)?;
+    in_w(&nf.h)
+}
+
+/// Parts in the engine's actions (I1, I2) renamed to the paper's (w1, w2).
+fn in_w<S: Ring>(parts: &[MPoly<S>]) -> Result<Vec<MPoly<S>>, Error> {
+    let wv = w_vars();
+    parts
+        .iter()
+        .map(|p| MPoly::from_terms(&wv, p.terms().map(|(e, c)| (e, c.clone()))))
+        .collect()
 }
 
 /// The paper's positive frequencies `(omega1, omega2)` of a normal form of this route, whose
