@@ -261,19 +261,21 @@ fn decide_float<K: Print>(s: &Solution<K>) -> Result<Decided, String> {
     let mut out = Map::new();
     if n == 2 {
         let dets = float_twists(&s.nf, digits).map_err(|e| e.to_string())?;
+        // the values in the working precision, every digit it carries; the flags from the bounds
+        let values = determinants(&s.nf).map_err(|e| e.to_string())?;
         let mut d = Map::new();
-        for x in &dets {
+        for (x, v) in dets.iter().zip(&values) {
             lines.push(format!(
-                "D{} = {:e}{}",
+                "D{} = {}{}",
                 x.index,
-                x.value,
+                v.d.print(),
                 if x.nonzero {
                     ""
                 } else {
                     "  (not distinguishable from 0 at this accuracy)"
                 }
             ));
-            d.insert(x.index.to_string(), Value::String(format!("{:e}", x.value)));
+            d.insert(x.index.to_string(), Value::String(v.d.print()));
         }
         out.insert("D".into(), Value::Object(d));
         let why = match &s.smallest_divisor {
