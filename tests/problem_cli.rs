@@ -255,3 +255,47 @@ fn the_pendulum_and_a_three_frequency_resonance() {
     ]);
     assert!(e.contains("resonant term") && e.contains("degree 3"), "{e}");
 }
+
+#[test]
+fn a_scan_tabulates_and_draws() {
+    let dir = std::env::temp_dir().join(format!("kamnf-scan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("scan.svg");
+    let v = json(&[
+        "birkhoff",
+        "--problem",
+        &example("l4.toml"),
+        "--scan",
+        "mu=0.01:0.045:8",
+        "--order",
+        "2",
+        "--format",
+        "json",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 8);
+    // D4 changes sign between mu = 0.01 and 0.015 (mu_c = 0.0109...); past Routh no normal form
+    let d4 = |i: usize| rows[i]["D"]["4"]["value"].as_f64().unwrap();
+    assert!(d4(0) > 0.0 && d4(1) < 0.0, "{} {}", d4(0), d4(1));
+    assert!(rows[7]["failure"]
+        .as_str()
+        .unwrap()
+        .contains("not elliptic"));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.starts_with("<svg") && text.contains("twist determinants") && text.contains(">D4<")
+    );
+    let e = assert_one_line_error(&[
+        "birkhoff",
+        "--problem",
+        &example("l4.toml"),
+        "--scan",
+        "mu=0.01:0.02:4",
+        "--plot",
+        "x.pdf",
+    ]);
+    assert!(e.contains("x.pdf"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -58,6 +58,10 @@ pub struct Args {
     /// Tabulate the frequencies, twist determinants and resonances over NAME=A:B:N.
     #[arg(long, value_name = "NAME=A:B:N", conflicts_with = "root")]
     pub scan: Option<String>,
+    /// With --scan: also draw the frequencies and the twist determinants against the
+    /// parameter into FILE (.svg or .png).
+    #[arg(long, value_name = "FILE", requires = "scan")]
+    pub plot: Option<std::path::PathBuf>,
 }
 
 const HELP: &str = "\
@@ -172,7 +176,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             return super::problem::root(&p, d, range, a.format);
         }
         if let Some(range) = &a.scan {
-            return super::problem::scan(&p, range, a.order, a.format);
+            return super::problem::scan(&p, range, a.order, a.format, a.plot.as_deref());
         }
         return super::problem::run(&p, a.order, a.precision, a.format);
     }

@@ -556,10 +556,22 @@ pub fn root(p: &Problem, d: &str, within: &str, format: Format) -> Result<Outcom
 }
 
 /// `--scan NAME=A:B:N`.
-pub fn scan(p: &Problem, within: &str, order: u32, format: Format) -> Result<Outcome, String> {
+pub fn scan(
+    p: &Problem,
+    within: &str,
+    order: u32,
+    format: Format,
+    plot: Option<&std::path::Path>,
+) -> Result<Outcome, String> {
     let (name, a, b, n) = range("scan", within, true)?;
+    if let Some(f) = plot {
+        kamnf_plot::ImageFormat::of(f).map_err(|e| format!("--plot {e}"))?;
+    }
     let rows = kamnf_twist::scan::scan(p, &name, &a, &b, n.unwrap_or(2), order)
         .map_err(|e| e.to_string())?;
+    if let Some(f) = plot {
+        crate::output::save_figure(&scan_figure(p, &name, &rows), f)?;
+    }
     match format {
         Format::Json => {
             let list: Vec<Value> = rows
@@ -622,4 +634,82 @@ pub fn scan(p: &Problem, within: &str, order: u32, format: Format) -> Result<Out
             })
         }
     }
+}
+
+/// The scan drawn: |omega_j| and sgn(D) log10(1 + |D|) of each twist determinant against the
+/// parameter (a determinant's poles at resonances stay on the page), resonances as rules.
+fn scan_figure(p: &Problem, name: &str, rows: &[kamnf_twist::scan::Row]) -> kamnf_plot::Figure {
+    use kamnf_plot::{Axis, Curve, Figure, Panel, Rule};
+    let x = |r: &kamnf_twist::scan::Row| Real::to_f64(r.value);
+    let n = rows.iter().map(|r| r.omega.len()).max().unwrap_or(0);
+    let freq: Vec<Curve> = (0..n)
+        .map(|j| {
+            let pts = rows
+                .iter()
+                .filter(|r| r.omega.len() > j)
+                .map(|r| (x(r), r.omega[j].abs()))
+                .collect();
+            Curve::line(&format!("|omega_{}|", j + 1), pts, 0.9)
+        })
+        .collect();
+    let indices: Vec<u32> = rows
+        .iter()
+        .flat_map(|r| r.twists.iter().map(|t| t.index))
+        .fold(Vec::new(), |mut v, i| {
+            if !v.contains(&i) {
+                v.push(i);
+            }
+            v
+        });
+    let dets: Vec<Curve> = indices
+        .iter()
+        .map(|&i| {
+            let pts = rows
+                .iter()
+                .filter_map(|r| {
+                    r.twists
+                        .iter()
+                        .find(|t| t.index == i)
+                        .map(|t| (x(r), t.value))
+                })
+                .map(|(a, d)| (a, d.signum() * (1.0 + d.abs()).log10()))
+                .collect();
+            Curve::line(&format!("D{i}"), pts, 0.9)
+        })
+        .collect();
+    let rules: Vec<Rule> = rows
+        .iter()
+        .filter(|r| r.resonance.is_some() || r.failure.is_some())
+        .map(|r| {
+            Rule::vertical(
+                x(r),
+                if r.failure.is_some() {
+                    "no normal form"
+                } else {
+                    "resonance"
+                },
+            )
+        })
+        .collect();
+    let top = Panel {
+        title: format!("frequencies ({})", p.name),
+        x: Axis::linear(name),
+        y: Axis::linear("|omega_j|"),
+        series: freq,
+        rules: rules.clone(),
+        ..Panel::default()
+    };
+    let bottom = Panel {
+        title: "twist determinants, sgn(D) log10(1 + |D|)".into(),
+        x: Axis::linear(name),
+        y: Axis::linear("sgn(D) log10(1+|D|)"),
+        series: dets,
+        rules,
+        ..Panel::default()
+    };
+    Figure::grid(
+        &format!("kamnf birkhoff --scan {name}"),
+        vec![top, bottom],
+        1,
+    )
 }
