@@ -161,10 +161,13 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         || a.hamiltonian.as_deref().is_some_and(|h| {
             // outside the exact polynomial 2-DOF route: a function that is not a polynomial,
             // a quadratic part that is not diagonal, more pairs or parameters
-            matches!(
-                UserHamiltonian::parse(h, a.order),
-                Err(UserError::NotPolynomial(_)) | Err(UserError::Quadratic(_))
-            ) || matches!(UserHamiltonian::parse(h, a.order), Err(UserError::Parse(m)) if m.contains("unknown variable") || m.contains("unknown function") || m.contains("exponent"))
+            match UserHamiltonian::parse(h, a.order) {
+                Err(UserError::NotPolynomial(_)) | Err(UserError::Quadratic(_)) => true,
+                Err(UserError::Parse(m)) => ["unknown variable", "unknown function", "exponent"]
+                    .iter()
+                    .any(|w| m.contains(w)),
+                _ => false,
+            }
         });
     if general {
         let p = super::problem::problem(

@@ -161,18 +161,16 @@ struct Decided {
 }
 
 /// One degree of freedom: H2 = omega I is definite, so the energy is a Lyapunov function.
+/// The 1-DOF verdict (twist's), as lines and JSON.
 fn one_dof(omega: f64) -> Decided {
-    let kind = if omega > 0.0 { "minimum" } else { "maximum" };
-    let statement = format!(
-        "Lyapunov stable by Dirichlet's theorem: one degree of freedom with omega != 0, so the quadratic part is definite, 0 is a strict local {kind} of H and the energy is a Lyapunov function"
-    );
+    let v = kamnf_twist::verdict::verdict_one_dof(omega);
     let mut json = Map::new();
     json.insert(
         "verdict".into(),
-        j!({"status": "stable", "theorem": "dirichlet", "statement": statement}),
+        j!({"status": "stable", "theorem": v.theorem.map(|t| t.id()), "statement": v.statement}),
     );
     Decided {
-        lines: vec![String::new(), format!("✓ {statement}")],
+        lines: vec![String::new(), format!("✓ {}", v.statement)],
         json,
     }
 }

@@ -224,10 +224,6 @@ fn check_order(order: u32) -> Result<(), SolveError> {
     Ok(())
 }
 
-fn blocked_note(b: &Option<ResonantTerm>) -> Option<ResonantTerm> {
-    b.clone()
-}
-
 /// The exact route: `Err(None)` when the data are not all rational (the caller then runs in
 /// floating point, or refuses if exact was asked for).
 pub fn exact(p: &Problem, order: u32) -> Result<Solution<Rat>, Option<SolveError>> {
@@ -287,7 +283,7 @@ pub fn exact(p: &Problem, order: u32) -> Result<Solution<Rat>, Option<SolveError
         multipliers: lnf.multipliers.clone(),
         linear_residuals: (0.0, 0.0),
         gradient: 0.0,
-        blocked: blocked_note(&cnf.blocked),
+        blocked: cnf.blocked.clone(),
         smallest_divisor: cnf
             .smallest_divisor
             .as_ref()
@@ -400,7 +396,7 @@ where
 /// `hz` with its constant and linear parts (the value at the equilibrium, and the gradient,
 /// zero to rounding) dropped and its quadratic part replaced by
 /// `sum_j omega_j (Q_j^2 + P_j^2)/2` (diagonal to the linear normal form's residual).
-fn diagonal_quadratic<R: Ring + From2>(hz: &MPoly<R>, omega: &[R]) -> MPoly<R> {
+fn diagonal_quadratic<R: TaylorField>(hz: &MPoly<R>, omega: &[R]) -> MPoly<R> {
     let v = hz.vars().clone();
     let m = v.len();
     let mut terms: Vec<(Vec<u32>, R)> = hz
@@ -408,7 +404,7 @@ fn diagonal_quadratic<R: Ring + From2>(hz: &MPoly<R>, omega: &[R]) -> MPoly<R> {
         .filter(|(e, _)| e.iter().sum::<u32>() > 2)
         .map(|(e, c)| (e, c.clone()))
         .collect();
-    let half = R::half();
+    let half = R::from_rat(&Rat::new(1.into(), 2.into()).expect("2 != 0"));
     for (j, w) in omega.iter().enumerate() {
         for k in [2 * j, 2 * j + 1] {
             let mut e = vec![0u32; m];
@@ -417,16 +413,6 @@ fn diagonal_quadratic<R: Ring + From2>(hz: &MPoly<R>, omega: &[R]) -> MPoly<R> {
         }
     }
     MPoly::from_terms(&v, terms).expect("the same variables")
-}
-
-/// `1/2` in a ring of characteristic 0.
-pub trait From2: Ring {
-    fn half() -> Self;
-}
-impl<R: Real + Ring> From2 for R {
-    fn half() -> Self {
-        <R as Real>::from_f64(0.5)
-    }
 }
 
 /// The largest difference between two normal forms' coefficients (and frequencies), relative
@@ -495,13 +481,4 @@ pub fn float_dd(p: &Problem, order: u32) -> Result<Solution<DD>, SolveError> {
         "a second double-double run in a rotated normalising basis agrees to {d:.1} significant digits (of the largest coefficient of each part)"
     );
     Ok(a)
-}
-
-#[doc(hidden)]
-pub fn float_run_pub<R, C>(p: &Problem, order: u32) -> Result<Solution<R>, SolveError>
-where
-    R: Real + TaylorField + Ring + ToF64 + Send + Sync,
-    C: ComplexField<Real = R>,
-{
-    Ok(float_run::<R, C>(p, order, &[])?.0)
 }

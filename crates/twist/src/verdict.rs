@@ -91,6 +91,21 @@ fn decisive(indices: &[u32], first: usize, sep: &str, tail: &str) -> (Theorem, S
     (theorem, vanishing)
 }
 
+/// The verdict for one degree of freedom: `H2 = omega I` with `omega != 0` is definite, so
+/// Dirichlet's theorem applies whatever the higher terms (the energy is a Lyapunov function).
+pub fn verdict_one_dof(omega: f64) -> Verdict {
+    let kind = if omega > 0.0 { "minimum" } else { "maximum" };
+    Verdict {
+        status: Status::Stable,
+        theorem: Some(Theorem::Dirichlet),
+        uses_normal_form: false,
+        statement: format!(
+            "Lyapunov stable by {}: one degree of freedom with omega != 0, so the quadratic part is definite, 0 is a strict local {kind} of H and the energy is a Lyapunov function",
+            Theorem::Dirichlet.name()
+        ),
+    }
+}
+
 /// A floating twist determinant: its value, and whether it is distinguishable from 0 at the
 /// normal form's certified accuracy.
 #[derive(Clone, Debug, PartialEq)]
