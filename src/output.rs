@@ -1,6 +1,7 @@
 //! Output formats shared by every subcommand.
 
 use clap::ValueEnum;
+use kamnf_poly::Signed;
 
 /// `--format`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
@@ -69,7 +70,7 @@ pub fn write_file(path: &std::path::Path, bytes: &[u8]) -> Result<(), String> {
 pub fn save_figure(f: &kamnf_plot::Figure, path: &std::path::Path) -> Result<(), String> {
     let bytes = match kamnf_plot::ImageFormat::of(path)? {
         kamnf_plot::ImageFormat::Svg => f.svg().into_bytes(),
-        kamnf_plot::ImageFormat::Png => f.png(),
+        kamnf_plot::ImageFormat::Png => f.try_png()?,
     };
     write_file(path, &bytes)
 }

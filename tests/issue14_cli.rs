@@ -201,8 +201,33 @@ fn y_ticks(svg: &str, title: &str) -> Vec<f64> {
         .iter()
         .rev()
         .take_while(|t| t.0.contains(r#"text-anchor="end""#))
-        .map(|t| t.1.parse::<f64>().unwrap())
+        .map(|t| tick_value(t.1))
         .collect()
+}
+
+/// A tick label as kamnf-plot sets it back to a number: the tags of its sub- and
+/// superscripts left out, 4×10⁻⁶ (`4×10<tspan ..>−6</tspan>`) read as 4e-6, 10⁻⁶ as 1e-6.
+fn tick_value(svg_text: &str) -> f64 {
+    let mut plain = String::new();
+    let mut in_tag = false;
+    for c in svg_text.chars() {
+        match c {
+            '<' => in_tag = true,
+            '>' => in_tag = false,
+            _ if !in_tag => plain.push(c),
+            _ => {}
+        }
+    }
+    let plain = plain.replace('−', "-");
+    let s = match plain.split_once("×10") {
+        Some((m, e)) => format!("{m}e{e}"),
+        None if plain.starts_with("10") && svg_text.contains("<tspan") => {
+            format!("1e{}", &plain[2..])
+        }
+        None => plain,
+    };
+    s.parse()
+        .unwrap_or_else(|_| panic!("tick label {svg_text:?} is not a number"))
 }
 
 #[test]
@@ -235,7 +260,8 @@ fn the_transition_zoom_spans_the_sign_change_with_one_colour() {
         .fold(0.0, f64::max);
     assert!(gap_max > 1e-6 && gap_max < 1e-5, "{gap_max}");
     let svg = std::fs::read_to_string(d.join("numeric-transition.svg")).unwrap();
-    let t = y_ticks(&svg, "zoom of the real parts, eps = 0.05");
+    // the title as set: eps is ε
+    let t = y_ticks(&svg, "zoom of the real parts, ε = 0.05");
     let (lo, hi) = t
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {

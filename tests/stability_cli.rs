@@ -71,7 +71,7 @@ fn sweep_prints_regions_and_plots() {
         assert!(out.contains(r), "{r} missing:\n{out}");
     }
     let s = std::fs::read_to_string(&svg).unwrap();
-    assert!(s.starts_with("<svg") && s.contains("sqrt C1"));
+    assert!(s.starts_with("<svg") && s.contains(">√C1</text>"));
     std::fs::remove_dir_all(&dir).ok();
 }
 

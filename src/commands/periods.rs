@@ -402,7 +402,7 @@ pub fn plot<R: Working>(t: &Table<R>) -> kamnf_plot::Figure {
     figure(
         &series,
         &format!(
-            "|T^nf_2i - T|/T0 against eps ({}), dashed: slope 2i",
+            "|T^nf_2i - T|/T_0 against eps ({}), dashed: slope 2i",
             R::NAME
         ),
     )

@@ -38,6 +38,19 @@ fn positive(p: &(f64, f64)) -> bool {
     p.0 > 0.0 && p.1 > 0.0 && p.0.is_finite() && p.1.is_finite()
 }
 
+/// An eps tick: three significant digits at most, trailing zeros dropped (1e-4, 1.6e-3,
+/// 1.25e-4), set as 1.6×10⁻³ by kamnf-plot.
+fn tick(x: f64) -> String {
+    let s = format!("{x:.2e}");
+    match s.split_once('e') {
+        Some((m, e)) => {
+            let m = m.trim_end_matches('0').trim_end_matches('.');
+            format!("{m}e{e}")
+        }
+        None => s,
+    }
+}
+
 /// The figure.
 pub fn figure(series: &[Measured], title: &str) -> Figure {
     let mut f = Figure::new(WIDTH, HEIGHT);
@@ -63,14 +76,14 @@ pub fn figure(series: &[Measured], title: &str) -> Figure {
     // a tick at every eps
     xs.sort_by(|a, b| a.total_cmp(b));
     xs.dedup_by(|a, b| (a.log10() - b.log10()).abs() < 1e-9);
-    let ticks = xs.iter().map(|&x| (x, format!("{x:.3e}"))).collect();
+    let ticks = xs.iter().map(|&x| (x, tick(x))).collect();
     let mut p = Panel {
         area: AREA,
         title: title.into(),
         x: Axis::log10("eps (log scale)")
             .ticks_at(ticks)
             .grid(Color::hex(0xeeeeee)),
-        y: Axis::log10("|T^nf_2i - T| / T0 (log scale)")
+        y: Axis::log10("|T^nf_2i - T| / T_0 (log scale)")
             .decades()
             .grid(Color::hex(0xdddddd)),
         ..Panel::default()
@@ -135,10 +148,17 @@ mod tests {
         assert_eq!(out.matches("stroke-dasharray=\"5 4\"").count(), 4);
         assert!(out.contains("slope 6"));
         assert!(out.contains("test &lt;plot&gt;"));
-        // decades from 1e-10 to 1e-5, a tick at every eps (4e-4 has no positive difference)
-        assert!(out.contains(">1e-10<") && out.contains(">1e-5<"));
-        assert!(out.contains(">1.000e-4<") && out.contains(">2.000e-4<"));
-        assert!(!out.contains("4.000e-4"));
+        // decades from 1e-10 to 1e-5 (10 with a superscript), a tick at every eps (4e-4 has
+        // no positive difference)
+        assert!(out.contains(">−10</tspan>") && out.contains(">−5</tspan>"));
+        assert!(out.contains("<tspan>2×10</tspan>"), "{out}");
+        let f = figure(&two(), "t");
+        let want = vec![(1e-4, "1e-4".to_string()), (2e-4, "2e-4".to_string())];
+        assert_eq!(f.panels[0].x.ticks, kamnf_plot::Ticks::At(want));
+        assert_eq!(
+            (tick(1.6e-3), tick(1.25e-4), tick(3e-4)),
+            ("1.6e-3".into(), "1.25e-4".into(), "3e-4".into())
+        );
         assert!(svg(&[], "empty").contains("no positive"));
     }
 

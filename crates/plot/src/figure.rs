@@ -450,22 +450,38 @@ impl Figure {
         crate::svg::write(&crate::layout::layout(self))
     }
 
-    /// The PNG file at twice the figure's size ([`crate::PNG_SCALE`] pixels per unit).
+    /// The PNG file at twice the figure's size ([`crate::PNG_SCALE`] pixels per unit); empty
+    /// if rendering failed (it does not for the writer's own SVG: [`Figure::try_png`] and
+    /// [`Figure::save`] say why).
     pub fn png(&self) -> Vec<u8> {
         self.png_at(crate::PNG_SCALE)
     }
 
-    /// The PNG file at `scale` pixels per figure unit (1 to 8).
+    /// The PNG file at `scale` pixels per figure unit (1 to 8); empty if rendering failed.
     pub fn png_at(&self, scale: u32) -> Vec<u8> {
-        let canvas = crate::raster::render(&crate::layout::layout(self), scale.clamp(1, 8));
-        crate::png::encode(canvas.width, canvas.height, &canvas.rgb)
+        self.try_png_at(scale).unwrap_or_default()
+    }
+
+    /// [`Figure::png`], or why it could not be rendered.
+    pub fn try_png(&self) -> Result<Vec<u8>, crate::Error> {
+        self.try_png_at(crate::PNG_SCALE)
+    }
+
+    /// The SVG rendered by resvg at `scale` pixels per unit (1 to 8), with the embedded font.
+    pub fn try_png_at(&self, scale: u32) -> Result<Vec<u8>, crate::Error> {
+        let drawable = |v: f64| v.is_finite() && v > 0.0;
+        if !(drawable(self.width) && drawable(self.height)) {
+            // no page (an SVG of size 0 has nothing to render): one white pixel
+            return Ok(crate::png::encode(1, 1, &[255, 255, 255])?);
+        }
+        Ok(crate::png::render(&self.svg(), scale.clamp(1, 8) as f32)?)
     }
 
     /// Writes the figure to `path` as SVG or PNG, by the extension (`.svg`, `.png`).
     pub fn save(&self, path: &std::path::Path) -> Result<(), crate::Error> {
         let bytes = match crate::ImageFormat::of(path)? {
             crate::ImageFormat::Svg => self.svg().into_bytes(),
-            crate::ImageFormat::Png => self.png(),
+            crate::ImageFormat::Png => self.try_png()?,
         };
         std::fs::write(path, bytes).map_err(|source| crate::Error::Write {
             path: path.to_path_buf(),

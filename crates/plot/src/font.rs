@@ -1,290 +1,64 @@
-//! The built-in bitmap font: printable ASCII, 5 x 7 above the baseline and 2 rows of
-//! descenders, proportional (each glyph as wide as its ink, one column apart), scaled by an
-//! integer factor; and the ASCII spelling of the other characters a label may hold.
+//! The one font of every figure: DejaVu Sans, embedded (from the `dejavu` crate), so that the
+//! PNG's text is the same on every machine and needs no font installed. The layout measures
+//! texts by its advance widths (ttf-parser); resvg draws them with it (rustybuzz shaping).
 
-/// Rows of a glyph: 7 above the baseline, 2 below.
-pub const ROWS: usize = 9;
-/// Rows above the baseline.
-pub const ASCENT: usize = 7;
-/// Advance of a space, in font pixels.
-const SPACE: usize = 3;
+use std::collections::HashMap;
+use std::sync::OnceLock;
 
-/// Eight glyphs a block (the last has seven): their characters, then nine rows of 5-column
-/// glyphs separated by a space ('#' ink, '.' none).
-const FONT: [(&str, [&str; ROWS]); 12] = [
-    (
-        " !\"#$%&'",
-        [
-            "..... ..#.. .#.#. .#.#. ..#.. ##... .##.. ..#..",
-            "..... ..#.. .#.#. .#.#. .#### ##..# #..#. ..#..",
-            "..... ..#.. .#.#. ##### #.#.. ...#. #.#.. .#...",
-            "..... ..#.. ..... .#.#. .###. ..#.. .#... .....",
-            "..... ..#.. ..... ##### ..#.# .#... #.#.# .....",
-            "..... ..... ..... .#.#. ####. #..## #..#. .....",
-            "..... ..#.. ..... .#.#. ..#.. ...## .##.# .....",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-        ],
-    ),
-    (
-        "()*+,-./",
-        [
-            "...#. .#... ..... ..... ..... ..... ..... ....#",
-            "..#.. ..#.. ..#.. ..#.. ..... ..... ..... ....#",
-            ".#... ...#. #.#.# ..#.. ..... ..... ..... ...#.",
-            ".#... ...#. .###. ##### ..... ####. ..... ..#..",
-            ".#... ...#. #.#.# ..#.. ..... ..... ..... .#...",
-            "..#.. ..#.. ..#.. ..#.. .##.. ..... ##... #....",
-            "...#. .#... ..... ..... ..#.. ..... ##... #....",
-            "..... ..... ..... ..... .#... ..... ..... .....",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-        ],
-    ),
-    (
-        "01234567",
-        [
-            ".###. ..#.. .###. ##### ...#. ##### ..##. #####",
-            "#...# .##.. #...# ...#. ..##. #.... .#... ....#",
-            "#..## ..#.. ....# ..#.. .#.#. ####. #.... ...#.",
-            "#.#.# ..#.. ...#. ...#. #..#. ....# ####. ..#..",
-            "##..# ..#.. ..#.. ....# ##### ....# #...# .#...",
-            "#...# ..#.. .#... #...# ...#. #...# #...# .#...",
-            ".###. .###. ##### .###. ...#. .###. .###. .#...",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-        ],
-    ),
-    (
-        "89:;<=>?",
-        [
-            ".###. .###. ..... ..... ...#. ..... .#... .###.",
-            "#...# #...# ..... ..... ..#.. ..... ..#.. #...#",
-            "#...# #...# ##... .##.. .#... ##### ...#. ....#",
-            ".###. .#### ##... .##.. #.... ..... ....# ...#.",
-            "#...# ....# ..... ..... .#... ##### ...#. ..#..",
-            "#...# ...#. ##... .##.. ..#.. ..... ..#.. .....",
-            ".###. .##.. ##... ..#.. ...#. ..... .#... ..#..",
-            "..... ..... ..... .#... ..... ..... ..... .....",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-        ],
-    ),
-    (
-        "@ABCDEFG",
-        [
-            ".###. .###. ####. .###. ####. ##### ##### .###.",
-            "#...# #...# #...# #...# #...# #.... #.... #...#",
-            "#.### #...# #...# #.... #...# #.... #.... #....",
-            "#.#.# ##### ####. #.... #...# ####. ####. #.###",
-            "#.### #...# #...# #.... #...# #.... #.... #...#",
-            "#.... #...# #...# #...# #...# #.... #.... #...#",
-            ".#### #...# ####. .###. ####. ##### #.... .####",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-        ],
-    ),
-    (
-        "HIJKLMNO",
-        [
-            "#...# .###. ..### #...# #.... #...# #...# .###.",
-            "#...# ..#.. ...#. #..#. #.... ##.## #...# #...#",
-            "#...# ..#.. ...#. #.#.. #.... #.#.# ##..# #...#",
-            "##### ..#.. ...#. ##... #.... #.#.# #.#.# #...#",
-            "#...# ..#.. ...#. #.#.. #.... #...# #..## #...#",
-            "#...# ..#.. #..#. #..#. #.... #...# #...# #...#",
-            "#...# .###. .##.. #...# ##### #...# #...# .###.",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-        ],
-    ),
-    (
-        "PQRSTUVW",
-        [
-            "####. .###. ####. .#### ##### #...# #...# #...#",
-            "#...# #...# #...# #.... ..#.. #...# #...# #...#",
-            "#...# #...# #...# #.... ..#.. #...# #...# #...#",
-            "####. #...# ####. .###. ..#.. #...# #...# #.#.#",
-            "#.... #.#.# #.#.. ....# ..#.. #...# #...# #.#.#",
-            "#.... #..#. #..#. ....# ..#.. #...# .#.#. #.#.#",
-            "#.... .##.# #...# ####. ..#.. .###. ..#.. .#.#.",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-        ],
-    ),
-    (
-        "XYZ[\\]^_",
-        [
-            "#...# #...# ##### ###.. #.... ###.. ..#.. .....",
-            "#...# #...# ....# #.... #.... ..#.. .#.#. .....",
-            ".#.#. .#.#. ...#. #.... .#... ..#.. #...# .....",
-            "..#.. ..#.. ..#.. #.... ..#.. ..#.. ..... .....",
-            ".#.#. ..#.. .#... #.... ...#. ..#.. ..... .....",
-            "#...# ..#.. #.... #.... ....# ..#.. ..... .....",
-            "#...# ..#.. ##### ###.. ....# ###.. ..... .....",
-            "..... ..... ..... ..... ..... ..... ..... .....",
-            "..... ..... ..... ..... ..... ..... ..... #####",
-        ],
-    ),
-    (
-        "`abcdefg",
-        [
-            ".#... ..... #.... ..... ....# ..... ..##. .....",
-            "..#.. ..... #.... ..... ....# ..... .#..# .....",
-            "..... .###. ####. .###. .#### .###. .#... .####",
-            "..... ....# #...# #.... #...# #...# ###.. #...#",
-            "..... .#### #...# #.... #...# ##### .#... #...#",
-            "..... #...# #...# #...# #...# #.... .#... #...#",
-            "..... .#### ####. .###. .#### .###. .#... .####",
-            "..... ..... ..... ..... ..... ..... ..... ....#",
-            "..... ..... ..... ..... ..... ..... ..... .###.",
-        ],
-    ),
-    (
-        "hijklmno",
-        [
-            "#.... ..#.. ...#. #.... .##.. ..... ..... .....",
-            "#.... ..... ..... #.... ..#.. ..... ..... .....",
-            "#.##. .##.. ..##. #..#. ..#.. ##.#. #.##. .###.",
-            "##..# ..#.. ...#. #.#.. ..#.. #.#.# ##..# #...#",
-            "#...# ..#.. ...#. ##... ..#.. #.#.# #...# #...#",
-            "#...# ..#.. ...#. #.#.. ..#.. #...# #...# #...#",
-            "#...# .###. ...#. #..#. .###. #...# #...# .###.",
-            "..... ..... #..#. ..... ..... ..... ..... .....",
-            "..... ..... .##.. ..... ..... ..... ..... .....",
-        ],
-    ),
-    (
-        "pqrstuvw",
-        [
-            "..... ..... ..... ..... .#... ..... ..... .....",
-            "..... ..... ..... ..... .#... ..... ..... .....",
-            "####. .#### #.##. .#### ####. #...# #...# #...#",
-            "#...# #...# ##..# #.... .#... #...# #...# #...#",
-            "#...# #...# #.... .###. .#... #...# #...# #.#.#",
-            "#...# #...# #.... ....# .#... #..## .#.#. #.#.#",
-            "####. .#### #.... ####. ..##. .##.# ..#.. .#.#.",
-            "#.... ....# ..... ..... ..... ..... ..... .....",
-            "#.... ....# ..... ..... ..... ..... ..... .....",
-        ],
-    ),
-    (
-        "xyz{|}~",
-        [
-            "..... ..... ..... ...## ..#.. ##... .....",
-            "..... ..... ..... ..#.. ..#.. ..#.. .....",
-            "#...# #...# ##### ..#.. ..#.. ..#.. .#...",
-            ".#.#. #...# ...#. .#... ..#.. ...#. #.#.#",
-            "..#.. #...# ..#.. ..#.. ..#.. ..#.. ...#.",
-            ".#.#. #...# .#... ..#.. ..#.. ..#.. .....",
-            "#...# .#### ##### ...## ..#.. ##... .....",
-            "..... ....# ..... ..... ..#.. ..... .....",
-            "..... .###. ..... ..... ..#.. ..... .....",
-        ],
-    ),
-];
+/// The family name the SVG asks for (with `sans-serif` after it for other viewers).
+pub const FAMILY: &str = "DejaVu Sans";
 
-/// One glyph: the ink columns of each row (bit 4 = leftmost of the 5), and its first column
-/// and width in font pixels.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Glyph {
-    pub rows: [u8; ROWS],
-    pub left: usize,
-    pub width: usize,
+/// The font file (TrueType).
+pub fn data() -> &'static [u8] {
+    dejavu::sans::regular()
 }
 
-/// The glyph of a printable ASCII character; `None` for any other.
-pub fn glyph(c: char) -> Option<Glyph> {
-    let (chars, art) = FONT.iter().find(|(cs, _)| cs.contains(c))?;
-    let k = chars.chars().position(|x| x == c)?;
-    let mut rows = [0u8; ROWS];
-    for (r, line) in art.iter().enumerate() {
-        for (j, b) in line.bytes().skip(6 * k).take(5).enumerate() {
-            if b == b'#' {
-                rows[r] |= 0x10 >> j;
+/// Advance widths in em of the characters met so far, and the em of a missing glyph.
+struct Metrics {
+    advances: HashMap<char, f64>,
+    fallback: f64,
+}
+
+fn metrics() -> &'static Metrics {
+    static M: OnceLock<Metrics> = OnceLock::new();
+    M.get_or_init(|| {
+        let mut m = Metrics {
+            advances: HashMap::new(),
+            fallback: 0.6,
+        };
+        let Ok(face) = ttf_parser::Face::parse(data(), 0) else {
+            return m;
+        };
+        let em = face.units_per_em() as f64;
+        // every character the font maps: the table is read once
+        if let Some(cmap) = face.tables().cmap {
+            for sub in cmap.subtables.into_iter().filter(|s| s.is_unicode()) {
+                sub.codepoints(|cp| {
+                    let Some(c) = char::from_u32(cp) else { return };
+                    if let Some(w) = sub.glyph_index(cp).and_then(|g| face.glyph_hor_advance(g)) {
+                        m.advances.insert(c, w as f64 / em);
+                    }
+                });
             }
         }
-    }
-    let ink = rows.iter().fold(0u8, |a, r| a | r);
-    if ink == 0 {
-        return Some(Glyph {
-            rows,
-            left: 0,
-            width: SPACE - 1,
-        });
-    }
-    let left = (0..5).find(|j| ink & (0x10 >> j) != 0).unwrap_or(0);
-    let right = (0..5).rev().find(|j| ink & (0x10 >> j) != 0).unwrap_or(4);
-    Some(Glyph {
-        rows,
-        left,
-        width: right - left + 1,
+        m.fallback = m.advances.get(&'0').copied().unwrap_or(0.6);
+        m
     })
 }
 
-/// ASCII spellings of the non-ASCII characters kamnf's labels use or may use.
-const FALLBACK: [(char, &str); 40] = [
-    ('α', "alpha"),
-    ('β', "beta"),
-    ('γ', "gamma"),
-    ('Γ', "Gamma"),
-    ('δ', "delta"),
-    ('Δ', "Delta"),
-    ('ε', "eps"),
-    ('ϵ', "eps"),
-    ('θ', "theta"),
-    ('κ', "kappa"),
-    ('λ', "lambda"),
-    ('Λ', "Lambda"),
-    ('μ', "mu"),
-    ('ν', "nu"),
-    ('π', "pi"),
-    ('Π', "Pi"),
-    ('ρ', "rho"),
-    ('σ', "sigma"),
-    ('Σ', "Sigma"),
-    ('τ', "tau"),
-    ('φ', "phi"),
-    ('ω', "omega"),
-    ('Ω', "Omega"),
-    ('—', "-"),
-    ('–', "-"),
-    ('−', "-"),
-    ('·', "."),
-    ('×', "x"),
-    ('±', "+-"),
-    ('≤', "<="),
-    ('≥', ">="),
-    ('≈', "~"),
-    ('≠', "!="),
-    ('→', "->"),
-    ('√', "sqrt"),
-    ('²', "^2"),
-    ('³', "^3"),
-    ('…', "..."),
-    ('°', "deg"),
-    ('\u{a0}', " "),
-];
-
-/// `s` in printable ASCII: other characters by their spelling in the table above, or `?`.
-pub fn ascii(s: &str) -> String {
-    let mut o = String::with_capacity(s.len());
-    for c in s.chars() {
-        if (' '..='~').contains(&c) {
-            o.push(c);
-        } else if let Some((_, t)) = FALLBACK.iter().find(|(k, _)| *k == c) {
-            o.push_str(t);
-        } else if c.is_whitespace() {
-            o.push(' ');
-        } else {
-            o.push('?');
-        }
-    }
-    o
+/// Whether the font has a glyph for `c`.
+pub fn has_glyph(c: char) -> bool {
+    metrics().advances.contains_key(&c)
 }
 
-/// Width in font pixels of ASCII text (glyphs one column apart).
-pub fn width(s: &str) -> usize {
-    let w: usize = s.chars().filter_map(glyph).map(|g| g.width + 1).sum();
-    w.saturating_sub(1)
+/// The advance width of `s` at font size `size` (no kerning: within a percent of the shaped
+/// width for the texts of the figures).
+pub fn width(s: &str, size: f64) -> f64 {
+    let m = metrics();
+    s.chars()
+        .map(|c| m.advances.get(&c).copied().unwrap_or(m.fallback))
+        .sum::<f64>()
+        * size
 }
 
 #[cfg(test)]
@@ -292,43 +66,18 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_printable_character_has_a_glyph_with_ink() {
-        let mut seen = std::collections::BTreeSet::new();
-        for c in '!'..='~' {
-            let g = glyph(c).unwrap_or_else(|| panic!("no glyph for {c:?}"));
-            assert!(g.rows.iter().any(|r| *r != 0), "{c:?} is blank");
-            assert!(g.width >= 1 && g.left + g.width <= 5, "{c:?}");
-            // no two glyphs alike
-            assert!(seen.insert(g.rows), "{c:?} looks like another glyph");
+    fn widths_are_the_fonts() {
+        // DejaVu Sans: '0' to '9' are 0.636 em (1303/2048), a space 0.318 em
+        assert!(
+            (width("0", 10.0) - 6.362).abs() < 0.01,
+            "{}",
+            width("0", 10.0)
+        );
+        assert!((width("00", 10.0) - 2.0 * width("0", 10.0)).abs() < 1e-12);
+        assert!(width("i", 10.0) < width("m", 10.0) / 2.0);
+        for c in ['μ', 'ε', 'λ', 'ω', 'Δ', '−', '×', '√', 'ν'] {
+            assert!(has_glyph(c), "{c}");
         }
-        assert_eq!(glyph(' ').map(|g| g.width), Some(SPACE - 1));
-        assert_eq!(glyph('é'), None);
-        // the art has one 9-row block per 8 characters, 5 columns each
-        for (cs, art) in FONT {
-            for l in art {
-                assert_eq!(l.len(), 6 * cs.chars().count() - 1, "{cs}");
-            }
-        }
-    }
-
-    #[test]
-    fn glyph_shapes() {
-        // 'T': full top row, then the middle column
-        let t = glyph('T').unwrap();
-        assert_eq!(t.rows[0], 0b11111);
-        assert!(t.rows[1..7].iter().all(|r| *r == 0b00100));
-        // descenders below the baseline
-        assert_ne!(glyph('g').unwrap().rows[8], 0);
-        assert_eq!(glyph('a').unwrap().rows[7], 0);
-        // proportional: 'i' narrower than 'm'
-        assert!(glyph('i').unwrap().width < glyph('m').unwrap().width);
-    }
-
-    #[test]
-    fn non_ascii_is_spelled_out() {
-        assert_eq!(ascii("Δε — λ ≤ 1"), "Deltaeps - lambda <= 1");
-        assert_eq!(ascii("k = √2^3"), "k = sqrt2^3");
-        assert_eq!(ascii("日"), "?");
-        assert_eq!(width("ab"), 5 + 1 + 5);
+        assert_eq!(width("", 12.0), 0.0);
     }
 }

@@ -53,6 +53,21 @@ pub struct Scene {
     pub height: f64,
     pub clips: Vec<Rect>,
     pub items: Vec<Item>,
+    pub panels: Vec<PanelBox>,
+}
+
+/// Where a panel's primitives are in [`Scene::items`] and what its axes span: the SVG
+/// writer groups them and writes the ranges as attributes (for the tests and any reader of
+/// the file).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PanelBox {
+    pub items: std::ops::Range<usize>,
+    pub area: Rect,
+    /// The extents on the axes' scales (log10 of the values on log axes).
+    pub x: (f64, f64),
+    pub y: (f64, f64),
+    pub x_scale: Scale,
+    pub y_scale: Scale,
 }
 
 const SOLID_BLACK: Stroke = Stroke {
@@ -142,12 +157,14 @@ pub fn nice_ticks(lo: f64, hi: f64) -> Vec<f64> {
     out
 }
 
-/// A linear tick label: plain decimals, scientific below 1e-3 or from 1e4.
+/// A linear tick label: plain decimals, scientific below 1e-3 or from 1e4 (set as 4×10⁻⁶ by
+/// [`crate::text`]).
 pub fn tick_label(v: f64) -> String {
     if v == 0.0 {
         "0".into()
     } else if v.abs() >= 1e4 || v.abs() < 1e-3 {
-        format!("{v:.1e}")
+        // one decimal of mantissa, none when it is 0: 4e-6, 1.5e4
+        format!("{v:.1e}").replace(".0e", "e")
     } else {
         let s = format!("{v:.4}");
         s.trim_end_matches('0').trim_end_matches('.').to_string()
@@ -191,10 +208,9 @@ fn label(x: f64, y: f64, size: f64, anchor: Anchor, color: Color, text: &str) ->
     })
 }
 
-/// The width of a text, estimated by the bitmap font (about that of a sans-serif, and
-/// exactly the PNG's at sizes 10 and 20).
+/// The width of a label as it is set (see [`crate::text`]), by the embedded font's advances.
 pub(crate) fn text_width(s: &str, size: f64) -> f64 {
-    crate::font::width(&crate::font::ascii(s)) as f64 * size / 10.0
+    crate::text::width(s, size)
 }
 
 /// How much of a series lies in `b`: its points, and (for a polyline) the points every
@@ -218,8 +234,13 @@ fn hits(b: Rect, q: &[(f64, f64)], line: bool) -> usize {
     n
 }
 
-/// The primitives of one panel.
-fn panel(f: &Figure, p: &Panel, clips: &mut Vec<Rect>, out: &mut Vec<Item>) {
+/// The primitives of one panel; its axes' extents.
+fn panel(
+    f: &Figure,
+    p: &Panel,
+    clips: &mut Vec<Rect>,
+    out: &mut Vec<Item>,
+) -> ((f64, f64), (f64, f64)) {
     let th = &f.theme;
     let r = p.area;
     let pts: Vec<Vec<(f64, f64)>> = p.series.iter().map(|s| drawable(p, s)).collect();
@@ -410,7 +431,7 @@ fn panel(f: &Figure, p: &Panel, clips: &mut Vec<Rect>, out: &mut Vec<Item>) {
         let labels: Vec<&str> = p.series.iter().map(|s| s.label.as_str()).collect();
         let size = th.legend_size;
         let row = size + 2.0;
-        // the legend box, by the bitmap font's widths (about those of a sans-serif)
+        // the legend box, by the embedded font's widths
         let w = labels
             .iter()
             .map(|l| text_width(l, size))
@@ -448,23 +469,35 @@ fn panel(f: &Figure, p: &Panel, clips: &mut Vec<Rect>, out: &mut Vec<Item>) {
         }
     }
     if let Legend::Right(keys) = &p.legend {
-        for (j, k) in keys.iter().enumerate() {
-            let ly = r.y + 14.0 + (th.legend_size + 5.0) * j as f64;
-            out.push(Item::Line {
-                a: (right + 10.0, ly),
-                b: (right + 34.0, ly),
-                stroke: k.stroke,
-                clip: None,
-            });
-            out.push(label(
-                right + 40.0,
-                ly + 4.0,
-                th.legend_size,
-                Anchor::Start,
-                Color::BLACK,
-                &k.label,
-            ));
-        }
+        legend_right(th, r, keys, out);
+    }
+    ((x0, x1), (y0, y1))
+}
+
+/// The entries of [`Legend::Right`], one a row, right of the plot area.
+fn legend_right(
+    th: &crate::figure::Theme,
+    r: Rect,
+    keys: &[crate::figure::Key],
+    out: &mut Vec<Item>,
+) {
+    let right = r.x + r.w;
+    for (j, k) in keys.iter().enumerate() {
+        let ly = r.y + 14.0 + (th.legend_size + 5.0) * j as f64;
+        out.push(Item::Line {
+            a: (right + 10.0, ly),
+            b: (right + 34.0, ly),
+            stroke: k.stroke,
+            clip: None,
+        });
+        out.push(label(
+            right + 40.0,
+            ly + 4.0,
+            th.legend_size,
+            Anchor::Start,
+            Color::BLACK,
+            &k.label,
+        ));
     }
 }
 
@@ -476,18 +509,34 @@ pub fn layout(f: &Figure) -> Scene {
         stroke: None,
     }];
     let mut clips = Vec::new();
+    let mut panels = Vec::new();
     for p in &f.panels {
-        panel(f, p, &mut clips, &mut items);
+        let mut own = Vec::new();
+        let (x, y) = panel(f, p, &mut clips, &mut own);
+        // empty texts are left out
+        own.retain(|i| !matches!(i, Item::Text(l) if l.text.is_empty()));
+        let start = items.len();
+        items.extend(own);
+        panels.push(PanelBox {
+            items: start..items.len(),
+            area: p.area,
+            x,
+            y,
+            x_scale: p.x.scale,
+            y_scale: p.y.scale,
+        });
     }
     for t in &f.texts {
-        items.push(label(t.x, t.y, t.size, t.anchor, t.color, &t.text));
+        if !t.text.is_empty() {
+            items.push(label(t.x, t.y, t.size, t.anchor, t.color, &t.text));
+        }
     }
-    items.retain(|i| !matches!(i, Item::Text(l) if l.text.is_empty()));
     Scene {
         width: f.width,
         height: f.height,
         clips,
         items,
+        panels,
     }
 }
 
@@ -503,7 +552,8 @@ mod tests {
         );
         assert!(nice_ticks(-2e-6, 5e-6).len() >= 3);
         assert_eq!(tick_label(0.6000000000000001), "0.6");
-        assert_eq!(tick_label(-5e-4), "-5.0e-4");
+        assert_eq!(tick_label(-5e-4), "-5e-4");
+        assert_eq!(tick_label(2.5e-6), "2.5e-6");
         assert_eq!(tick_label(15000.0), "1.5e4");
     }
 

@@ -1,7 +1,8 @@
 //! kamnf's figures: panels of line and dot series on linear or log10 axes, with titles,
-//! labels, legends and reference lines ([`figure`]), laid out once ([`layout`]) and written
-//! as SVG ([`svg`]) or as PNG by our own rasteriser, bitmap font and encoder ([`raster`],
-//! [`font`], [`png`]), without dependencies. Both outputs are the same bytes on every run.
+//! labels, legends and reference lines ([`figure`]), laid out once ([`layout`], texts
+//! measured by the embedded DejaVu Sans of [`font`] and set with sub- and superscripts and
+//! Greek letters by [`text`]), written as SVG ([`svg`]) and, for PNG, that SVG rendered by
+//! resvg and encoded by the png crate ([`png`]). Both outputs are the same bytes on every run.
 //!
 //! ```
 //! use kamnf_plot::{Axis, Curve, Figure, Panel};
@@ -22,8 +23,8 @@ pub mod figure;
 pub mod font;
 pub mod layout;
 pub mod png;
-pub mod raster;
 pub mod svg;
+pub mod text;
 
 pub use figure::{
     palette, Anchor, Axis, Color, Curve, Figure, Key, Legend, Panel, Range, Rect, Rule, RuleAt,
@@ -39,6 +40,9 @@ pub enum Error {
     /// A file name that ends in neither `.svg` nor `.png`.
     #[error("{}: unknown plot format (the file name must end in .svg or .png)", .0.display())]
     UnknownFormat(std::path::PathBuf),
+    /// The PNG could not be rendered (an internal error: the writer's own SVG renders).
+    #[error("cannot draw the PNG: {0}")]
+    Render(#[from] png::RenderError),
     #[error("cannot write {}: {source}", path.display())]
     Write {
         path: std::path::PathBuf,

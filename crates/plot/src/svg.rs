@@ -1,13 +1,22 @@
-//! The SVG writer: one element per primitive, Unicode text kept as it is.
+//! The SVG writer: one element per primitive, each panel's in a `<g class="panel">` that
+//! names its plot area and axis ranges; texts set by [`crate::text`] (sub- and superscripts
+//! as `<tspan>`s with their own size and baseline) in DejaVu Sans, the font the layout
+//! measured and the PNG renderer embeds.
 
 use crate::figure::{Anchor, Rect, Stroke};
 use crate::layout::{Item, Scene};
 use std::fmt::Write;
 
+/// XML text and attribute values: markup characters escaped, characters XML cannot carry
+/// (controls other than tab and newline) left out.
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
+    s.chars()
+        .filter(|&c| c == '\t' || c == '\n' || !c.is_control())
+        .collect::<String>()
+        .replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// A coordinate to 0.1 unit, without a trailing `.0`.
@@ -53,11 +62,83 @@ fn overflow(l: &crate::layout::Label, w: f64) -> Option<f64> {
     (crate::layout::text_width(&l.text, l.size) > room && room > 0.0).then_some(room)
 }
 
+/// A value of an axis range: enough digits to read it back.
+fn range_value(v: f64) -> String {
+    format!("{v}")
+}
+
+/// The `<g>` that opens a panel.
+fn panel_open(p: &crate::layout::PanelBox) -> String {
+    let scale = |s: crate::figure::Scale| match s {
+        crate::figure::Scale::Linear => "linear",
+        crate::figure::Scale::Log10 => "log10",
+    };
+    format!(
+        "<g class=\"panel\" data-area=\"{} {} {} {}\" data-x-range=\"{} {}\" data-x-scale=\"{}\" data-y-range=\"{} {}\" data-y-scale=\"{}\">\n",
+        n(p.area.x),
+        n(p.area.y),
+        n(p.area.w),
+        n(p.area.h),
+        range_value(p.x.0),
+        range_value(p.x.1),
+        scale(p.x_scale),
+        range_value(p.y.0),
+        range_value(p.y.1),
+        scale(p.y_scale),
+    )
+}
+
+/// The content of a `<text>` of font size `size`: the label's runs, plain when there is
+/// one plain run, else one `<tspan>` a run with its size and its offsets (`dx` where a
+/// stacked script or the text after a stack starts, `dy` to its baseline).
+fn text_content(text: &str, size: f64) -> String {
+    let runs = crate::text::parse(text);
+    if runs.iter().all(|r| r.place == crate::text::Place::Base) {
+        return esc(text_plain(&runs).as_str());
+    }
+    let (placed, _) = crate::text::place(&runs, size);
+    let mut out = String::new();
+    let (mut x, mut y) = (0.0, 0.0);
+    for (p, r) in placed.iter().zip(&runs) {
+        let mut a = String::new();
+        let dx = p.x - x;
+        if dx.abs() > 0.05 {
+            let _ = write!(a, r#" dx="{}""#, n(dx));
+        }
+        if (p.shift - y).abs() > 0.005 {
+            let _ = write!(a, r#" dy="{}""#, n2(p.shift - y));
+        }
+        if (p.size - size).abs() > 0.005 {
+            let _ = write!(a, r#" font-size="{}""#, n2(p.size));
+        }
+        let _ = write!(out, "<tspan{a}>{}</tspan>", esc(&r.text));
+        x = p.x + crate::font::width(&r.text, p.size);
+        y = p.shift;
+    }
+    out
+}
+
+fn text_plain(runs: &[crate::text::Run]) -> String {
+    runs.iter().map(|r| r.text.as_str()).collect()
+}
+
+/// A length to 0.01 unit (the baseline shifts and script sizes), without trailing zeros.
+fn n2(v: f64) -> String {
+    let s = format!("{v:.2}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.into()
+    }
+}
+
 /// The document.
 pub fn write(s: &Scene) -> String {
     let (w, h) = (n(s.width), n(s.height));
     let mut out = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\">\n"
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"{}, sans-serif\">\n",
+        crate::font::FAMILY
     );
     if !s.clips.is_empty() {
         out.push_str("<defs>\n");
@@ -70,7 +151,14 @@ pub fn write(s: &Scene) -> String {
         }
         out.push_str("</defs>\n");
     }
-    for it in &s.items {
+    for (k, it) in s.items.iter().enumerate() {
+        for p in s
+            .panels
+            .iter()
+            .filter(|p| p.items.start == k && !p.items.is_empty())
+        {
+            out.push_str(&panel_open(p));
+        }
         let _ = match it {
             Item::Rect { r, fill, stroke } => writeln!(
                 out,
@@ -96,7 +184,7 @@ pub fn write(s: &Scene) -> String {
                     .collect();
                 writeln!(
                     out,
-                    r#"<polyline fill="none" {} points="{}"/>"#,
+                    r#"<polyline fill="none" stroke-linejoin="round" {} points="{}"/>"#,
                     stroke_attrs(stroke),
                     p.join(" ")
                 )
@@ -110,18 +198,15 @@ pub fn write(s: &Scene) -> String {
                 fill.css()
             ),
             Item::Text(l) => {
-                let room = if l.vertical {
-                    None
+                // too long for the page: set smaller, to fit the room left
+                let size = if l.vertical {
+                    l.size
                 } else {
-                    overflow(l, s.width)
+                    overflow(l, s.width).map_or(l.size, |r| {
+                        l.size * r / crate::layout::text_width(&l.text, l.size)
+                    })
                 };
-                // too long for the page (the raster writer draws it smaller): a smaller size,
-                // with a margin for fonts wider than the estimate, and the length itself for
-                // the renderers that honour textLength
-                let size = room.map_or(l.size, |r| {
-                    l.size * 0.9 * r / crate::layout::text_width(&l.text, l.size)
-                });
-                let mut a = format!(r#"x="{}" y="{}" font-size="{}""#, n(l.x), n(l.y), n(size));
+                let mut a = format!(r#"x="{}" y="{}" font-size="{}""#, n(l.x), n(l.y), n2(size));
                 match l.anchor {
                     Anchor::Start => {}
                     Anchor::Middle => a.push_str(r#" text-anchor="middle""#),
@@ -132,16 +217,17 @@ pub fn write(s: &Scene) -> String {
                 }
                 if l.vertical {
                     let _ = write!(a, r#" transform="rotate(-90 {} {})""#, n(l.x), n(l.y));
-                } else if let Some(room) = room {
-                    let _ = write!(
-                        a,
-                        r#" textLength="{}" lengthAdjust="spacingAndGlyphs""#,
-                        n(room)
-                    );
                 }
-                writeln!(out, "<text {a}>{}</text>", esc(&l.text))
+                writeln!(out, "<text {a}>{}</text>", text_content(&l.text, size))
             }
         };
+        for _ in s
+            .panels
+            .iter()
+            .filter(|p| p.items.end == k + 1 && !p.items.is_empty())
+        {
+            out.push_str("</g>\n");
+        }
     }
     out.push_str("</svg>\n");
     out
@@ -157,5 +243,29 @@ mod tests {
         assert_eq!(n(356.6666), "356.7");
         assert_eq!(n(-0.04), "0");
         assert_eq!(n(0.8), "0.8");
+        assert_eq!(n2(8.4), "8.4");
+        assert_eq!(n2(-3.8), "-3.8");
+        assert_eq!(n2(7.0), "7");
+    }
+
+    #[test]
+    fn scripts_are_tspans_and_plain_text_is_plain() {
+        assert_eq!(text_content("D4", 10.0), "D4");
+        assert_eq!(
+            text_content("a <b> & \"c\"\u{1}", 10.0),
+            "a &lt;b&gt; &amp; &quot;c&quot;"
+        );
+        let t = text_content("P_e", 10.0);
+        assert_eq!(
+            t,
+            r#"<tspan>P</tspan><tspan dy="2.2" font-size="7">e</tspan>"#
+        );
+        let t = text_content("T^nf_2i - T", 10.0);
+        // the superscript up, the subscript back under it and down, the rest back on the
+        // baseline after the wider script
+        assert_eq!(t.matches("<tspan").count(), 4, "{t}");
+        assert!(t.contains(r#"dy="-3.8" font-size="7">nf<"#), "{t}");
+        assert!(t.contains(r#"dy="6" font-size="7">2i<"#), "{t}");
+        assert!(t.contains(r#"dy="-2.2">"#), "{t}");
     }
 }

@@ -1,5 +1,6 @@
 //! The SVG writer: well-formed, escaped, and the parts of the model in it.
 
+mod common;
 use kamnf_plot::{Axis, Curve, Figure, Legend, Panel, Rule};
 
 fn panel() -> Panel {
@@ -56,10 +57,27 @@ fn log_axes_and_the_right_legend() {
     let mut f = Figure::new(640.0, 480.0);
     f.panels.push(p);
     let s = f.svg();
-    // decades 1e-12..1e-4, every one labelled (8 intervals)
+    // decades 1e-12..1e-4, every one labelled (8 intervals), as 10 with a superscript
     for e in -12..=-4 {
-        assert!(s.contains(&format!(">1e{e}</text>")), "1e{e}");
+        let sup = format!(r#"font-size="7">−{}</tspan></text>"#, -e);
+        assert!(s.contains(&sup), "1e{e}");
     }
+    // 9 on y, 2 (1e-4, 1e-3) on x
+    assert_eq!(s.matches(">10</tspan>").count(), 9 + 2, "{s}");
+    // the ranges, written on the panel: the data padded by 5% on x, whole decades on y
+    let ps = common::panels(&s);
+    assert_eq!(ps.len(), 1);
+    assert_eq!(
+        (ps[0].x_scale.as_str(), ps[0].y_scale.as_str()),
+        ("log10", "log10")
+    );
+    assert!(
+        (ps[0].x.0 - -4.05).abs() < 1e-12 && (ps[0].x.1 - -2.95).abs() < 1e-12,
+        "{:?}",
+        ps[0]
+    );
+    assert_eq!(ps[0].y, (-12.0, -4.0));
+    assert_eq!(ps[0].area, [80.0, 40.0, 430.0, 380.0]);
     // the reference line is clipped to the plot area
     assert!(s.contains(r#"<clipPath id="clip0"><rect x="80" y="40" width="430" height="380"/>"#));
     assert!(s.contains(r#"clip-path="url(#clip0)""#));
@@ -90,21 +108,13 @@ fn the_inside_legend_avoids_the_data() {
     );
 }
 
-/// A title too long for the page is squeezed into it (as the PNG draws it smaller); a short
-/// one is left alone.
+/// A title too long for the page is set smaller, to fit it (by the font's own widths); a
+/// short one is left alone.
 #[test]
 fn text_that_would_leave_the_page_is_squeezed_in() {
     let long = "x".repeat(400);
     let s = Figure::grid(&long, vec![panel(), panel()], 2).svg();
     let line = s.lines().find(|l| l.contains(&long)).expect("the title");
-    let room: f64 = line
-        .split("textLength=\"")
-        .nth(1)
-        .and_then(|r| r.split('"').next())
-        .expect("textLength on the long title")
-        .parse()
-        .unwrap();
-    assert!(room > 800.0 && room <= 920.0 - 8.0, "{line}");
     let size: f64 = line
         .split("font-size=\"")
         .nth(1)
@@ -112,7 +122,20 @@ fn text_that_would_leave_the_page_is_squeezed_in() {
         .unwrap()
         .parse()
         .unwrap();
-    assert!(size < 14.0, "drawn smaller too: {line}");
+    let w = kamnf_plot::text::width(&long, size);
+    assert!(
+        size < 14.0 && w <= 920.0 - 8.0 && w > 900.0,
+        "{size} {w}: {line}"
+    );
     let short = Figure::grid("test", vec![panel(), panel()], 2).svg();
-    assert!(!short.contains("textLength"), "{short}");
+    assert!(
+        short.contains(r#"font-size="14" text-anchor="middle">test</text>"#),
+        "{short}"
+    );
+}
+
+#[test]
+fn the_same_figure_gives_the_same_svg() {
+    let f = || Figure::grid("T^nf_2i, eps", vec![panel(), panel()], 2).svg();
+    assert_eq!(f(), f());
 }
