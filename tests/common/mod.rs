@@ -27,47 +27,29 @@ pub fn assert_one_line_error(args: &[&str]) -> String {
     err
 }
 
-/// CRC-32 bit by bit, independent of the encoder's table.
-#[allow(dead_code)]
-fn crc32(data: &[u8]) -> u32 {
-    let mut c = 0xFFFF_FFFFu32;
-    for &b in data {
-        c ^= b as u32;
-        for _ in 0..8 {
-            c = (c >> 1) ^ (0xEDB8_8320 & (c & 1).wrapping_neg());
-        }
-    }
-    !c
-}
-
-/// A valid PNG: the signature, chunks whose CRCs verify, IHDR first (8-bit RGB) with the
-/// returned (width, height), IDAT, IEND last.
+/// A valid PNG, decoded by the png crate (which checks every chunk's CRC and the zlib
+/// stream): 8-bit RGB, not interlaced, and not blank (a figure has ink); its (width, height).
 #[allow(dead_code)] // not every test file writes plots
 pub fn assert_png(path: &std::path::Path) -> (u32, u32) {
     let b = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut r = png::Decoder::new(std::io::Cursor::new(&b))
+        .read_info()
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut buf = vec![0; r.output_buffer_size()];
+    let info = r
+        .next_frame(&mut buf)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     assert_eq!(
-        &b[..8],
-        b"\x89PNG\r\n\x1a\n",
-        "{}: signature",
+        (info.color_type, info.bit_depth),
+        (png::ColorType::Rgb, png::BitDepth::Eight),
+        "{}: 8-bit RGB",
         path.display()
     );
-    let mut kinds = Vec::new();
-    let mut i = 8;
-    while i + 12 <= b.len() {
-        let len = u32::from_be_bytes(b[i..i + 4].try_into().unwrap()) as usize;
-        let body = &b[i + 4..i + 8 + len];
-        let crc = u32::from_be_bytes(b[i + 8 + len..i + 12 + len].try_into().unwrap());
-        assert_eq!(crc, crc32(body), "CRC of chunk {}", kinds.len());
-        kinds.push(String::from_utf8_lossy(&body[..4]).into_owned());
-        i += 12 + len;
-    }
-    assert_eq!(i, b.len(), "chunks fill the file");
-    assert_eq!(kinds.first().map(String::as_str), Some("IHDR"));
-    assert_eq!(kinds.last().map(String::as_str), Some("IEND"));
-    assert!(kinds.iter().any(|k| k == "IDAT"), "{kinds:?}");
-    assert_eq!(&b[24..29], &[8, 2, 0, 0, 0], "8-bit RGB, no interlace");
-    (
-        u32::from_be_bytes(b[16..20].try_into().unwrap()),
-        u32::from_be_bytes(b[20..24].try_into().unwrap()),
-    )
+    assert!(!r.info().interlaced, "{}: not interlaced", path.display());
+    let ink = buf[..info.buffer_size()]
+        .iter()
+        .filter(|&&v| v < 128)
+        .count();
+    assert!(ink > 1000, "{}: {ink} dark samples", path.display());
+    (info.width, info.height)
 }
