@@ -390,6 +390,36 @@ mod tests {
         assert_eq!(parse("D4").len(), 1);
     }
 
+    /// Every string of up to 5 characters over the notation's alphabet: no panic, and the
+    /// set text keeps every letter it was given but the exponents' e, in order.
+    #[test]
+    fn any_text_is_set_without_panicking() {
+        let alpha: Vec<char> = "x^_{}1e-. TΔ".chars().collect();
+        let mut strs = vec![String::new()];
+        for _ in 0..5 {
+            let next: Vec<String> = strs
+                .iter()
+                .flat_map(|s| alpha.iter().map(move |c| format!("{s}{c}")))
+                .collect();
+            for s in &next {
+                let runs = parse(s);
+                let (_, w) = place(&runs, 10.0);
+                assert!(w.is_finite() && w >= 0.0, "{s:?}");
+                let kept: String = runs
+                    .iter()
+                    .flat_map(|r| r.text.chars())
+                    .filter(|c| c.is_ascii_alphabetic() && *c != 'e')
+                    .collect();
+                let given: String = s
+                    .chars()
+                    .filter(|c| c.is_ascii_alphabetic() && *c != 'e')
+                    .collect();
+                assert_eq!(kept, given, "{s:?}");
+            }
+            strs = next;
+        }
+    }
+
     #[test]
     fn stacked_scripts_take_the_wider_width() {
         let runs = parse("T^nf_2i");
