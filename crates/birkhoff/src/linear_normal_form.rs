@@ -37,6 +37,7 @@
 use kamnf_poly::Real;
 use kamnf_poly::Signed;
 use kamnf_poly::{Field, Int, Rat, Ring, UPoly};
+use num_complex::Complex;
 use std::fmt::Debug;
 
 /// Relative tolerance of the f64 spectral decisions: an eigenvalue with `|lambda|` below
@@ -423,78 +424,59 @@ fn seed_f64<R: Real>(s: &[Vec<R>]) -> Result<Vec<Seed>, Error> {
         .collect()
 }
 
-/// A complex number over the working type (only what the Newton step needs).
-#[derive(Clone, Copy, Debug)]
-struct Cx<R> {
-    re: R,
-    im: R,
+/// `a / b` by the textbook formula (`b != 0` is the caller's pivot test). The Newton step's
+/// complex numbers are num-complex's over the working precision, with [`Ring`]'s operations.
+fn quot<R: Real>(a: Complex<R>, b: Complex<R>) -> Complex<R> {
+    let d = b.re * b.re + b.im * b.im;
+    Complex::new(
+        (a.re * b.re + a.im * b.im) / d,
+        (a.im * b.re - a.re * b.im) / d,
+    )
 }
 
-impl<R: Real> Cx<R> {
-    fn new(re: R, im: R) -> Self {
-        Cx { re, im }
-    }
-    fn zero() -> Self {
-        Cx::new(R::zero(), R::zero())
-    }
-    fn real(re: R) -> Self {
-        Cx::new(re, R::zero())
-    }
-    fn add(self, o: Self) -> Self {
-        Cx::new(self.re + o.re, self.im + o.im)
-    }
-    fn sub(self, o: Self) -> Self {
-        Cx::new(self.re - o.re, self.im - o.im)
-    }
-    fn mul(self, o: Self) -> Self {
-        Cx::new(
-            self.re * o.re - self.im * o.im,
-            self.re * o.im + self.im * o.re,
-        )
-    }
-    fn div(self, o: Self) -> Self {
-        let d = o.re * o.re + o.im * o.im;
-        Cx::new(
-            (self.re * o.re + self.im * o.im) / d,
-            (self.im * o.re - self.re * o.im) / d,
-        )
-    }
-    /// `|re| + |im|`: a norm good enough for pivoting and stopping tests, without sqrt.
-    fn l1(self) -> f64 {
-        self.re.abs().to_f64() + self.im.abs().to_f64()
-    }
+/// `|re| + |im|`: a norm good enough for pivoting and stopping tests, without sqrt.
+fn l1<R: Real>(z: Complex<R>) -> f64 {
+    z.re.abs().to_f64() + z.im.abs().to_f64()
+}
+
+/// A real number as a complex one.
+fn real<R: Real>(re: R) -> Complex<R> {
+    Complex::new(re, R::zero())
 }
 
 /// Solves `B d = r` by Gaussian elimination with partial pivoting; `None` if singular.
-fn solve_cx<R: Real>(mut b: Vec<Vec<Cx<R>>>, mut r: Vec<Cx<R>>) -> Option<Vec<Cx<R>>> {
+fn solve_cx<R: Real>(
+    mut b: Vec<Vec<Complex<R>>>,
+    mut r: Vec<Complex<R>>,
+) -> Option<Vec<Complex<R>>> {
     let m = r.len();
     for col in 0..m {
-        let p = (col..m).max_by(|&x, &y| b[x][col].l1().total_cmp(&b[y][col].l1()))?;
-        if b[p][col].l1() == 0.0 {
+        let p = (col..m).max_by(|&x, &y| l1(b[x][col]).total_cmp(&l1(b[y][col])))?;
+        if l1(b[p][col]) == 0.0 {
             return None;
         }
         b.swap(col, p);
         r.swap(col, p);
         for row in col + 1..m {
-            let f = b[row][col].div(b[col][col]);
-            if f.l1() == 0.0 {
+            let f = quot(b[row][col], b[col][col]);
+            if l1(f) == 0.0 {
                 continue;
             }
             for k in col..m {
                 let t = b[col][k];
-                b[row][k] = b[row][k].sub(f.mul(t));
+                b[row][k] = b[row][k].sub(&f.mul(&t));
             }
             let t = r[col];
-            r[row] = r[row].sub(f.mul(t));
+            r[row] = r[row].sub(&f.mul(&t));
         }
     }
-    let mut d = vec![Cx::zero(); m];
+    let mut d = vec![<Complex<R> as Ring>::zero(); m];
     for row in (0..m).rev() {
         let mut acc = r[row];
         for k in row + 1..m {
-            acc = acc.sub(b[row][k].mul(d[k]));
+            acc = acc.sub(&b[row][k].mul(&d[k]));
         }
-        d[row] = acc.div(b[row][row]);
+        d[row] = quot(acc, b[row][row]);
     }
     Some(d)
 }
@@ -505,19 +487,24 @@ fn solve_cx<R: Real>(mut b: Vec<Vec<Cx<R>>>, mut r: Vec<Cx<R>>) -> Option<Vec<Cx
 /// `A - lambda I` replaced by `-x` (Wilkinson, *The Algebraic Eigenvalue Problem*, ch. 9;
 /// Dongarra, Moler & Wilkinson, SIAM J. Numer. Anal. 20 (1983) 23-45). Quadratic
 /// convergence: one or two steps from an f64 seed reach double-double accuracy.
-fn newton_eigenpair<R: Real>(a: &[Vec<R>], seed: &Seed) -> Result<(R, Vec<Cx<R>>), Error> {
+fn newton_eigenpair<R: Real>(a: &[Vec<R>], seed: &Seed) -> Result<(R, Vec<Complex<R>>), Error> {
     let m = a.len();
     let k = (0..m)
         .max_by(|&x, &y| {
             (seed.re[x].abs() + seed.im[x].abs()).total_cmp(&(seed.re[y].abs() + seed.im[y].abs()))
         })
         .unwrap_or(0);
-    let xk = Cx::new(R::from_f64(seed.re[k]), R::from_f64(seed.im[k]));
-    let mut x: Vec<Cx<R>> = (0..m)
-        .map(|i| Cx::new(R::from_f64(seed.re[i]), R::from_f64(seed.im[i])).div(xk))
+    let xk = Complex::new(R::from_f64(seed.re[k]), R::from_f64(seed.im[k]));
+    let mut x: Vec<Complex<R>> = (0..m)
+        .map(|i| {
+            quot(
+                Complex::new(R::from_f64(seed.re[i]), R::from_f64(seed.im[i])),
+                xk,
+            )
+        })
         .collect();
-    x[k] = Cx::real(R::one());
-    let mut lambda = Cx::new(R::zero(), R::from_f64(seed.w));
+    x[k] = real(R::one());
+    let mut lambda = Complex::new(R::zero(), R::from_f64(seed.w));
     let anorm: f64 = a
         .iter()
         .flatten()
@@ -526,18 +513,17 @@ fn newton_eigenpair<R: Real>(a: &[Vec<R>], seed: &Seed) -> Result<(R, Vec<Cx<R>>
     let eps = R::UNIT_ROUNDOFF;
     let mut last = f64::INFINITY;
     for _ in 0..20 {
-        let xmax = x.iter().map(|v| v.l1()).fold(0.0, f64::max);
-        let r: Vec<Cx<R>> = (0..m)
+        let xmax = x.iter().map(|&v| l1(v)).fold(0.0, f64::max);
+        let r: Vec<Complex<R>> = (0..m)
             .map(|i| {
-                let mut acc = lambda.mul(x[i]);
-                acc = Cx::new(-acc.re, -acc.im);
+                let mut acc = lambda.mul(&x[i]).neg();
                 for j in 0..m {
-                    acc = acc.add(Cx::real(a[i][j]).mul(x[j]));
+                    acc = acc.add(&real(a[i][j]).mul(&x[j]));
                 }
-                Cx::new(-acc.re, -acc.im)
+                acc.neg()
             })
             .collect();
-        let res = r.iter().map(|v| v.l1()).fold(0.0, f64::max);
+        let res = r.iter().map(|&v| l1(v)).fold(0.0, f64::max);
         if res <= 4.0 * (m as f64) * eps * anorm * xmax {
             return Ok((lambda.im, x));
         }
@@ -549,16 +535,16 @@ fn newton_eigenpair<R: Real>(a: &[Vec<R>], seed: &Seed) -> Result<(R, Vec<Cx<R>>
             break;
         }
         last = res;
-        let b: Vec<Vec<Cx<R>>> = (0..m)
+        let b: Vec<Vec<Complex<R>>> = (0..m)
             .map(|i| {
                 (0..m)
                     .map(|j| {
                         if j == k {
-                            Cx::new(-x[i].re, -x[i].im)
+                            x[i].neg()
                         } else if i == j {
-                            Cx::real(a[i][j]).sub(lambda)
+                            real(a[i][j]).sub(&lambda)
                         } else {
-                            Cx::real(a[i][j])
+                            real(a[i][j])
                         }
                     })
                     .collect()
@@ -569,9 +555,9 @@ fn newton_eigenpair<R: Real>(a: &[Vec<R>], seed: &Seed) -> Result<(R, Vec<Cx<R>>
         })?;
         for i in 0..m {
             if i == k {
-                lambda = lambda.add(d[i]);
+                lambda = lambda.add(&d[i]);
             } else {
-                x[i] = x[i].add(d[i]);
+                x[i] = x[i].add(&d[i]);
             }
         }
     }
