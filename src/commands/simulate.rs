@@ -572,9 +572,15 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     if matches!(a.figure, Figure::All | Figure::Transition) {
         let t0 = Instant::now();
         let spe = grid(0.0, PE_MAX, a.spectrum_points);
+        // The sweep's points on `threads` cores (rayon), in order whatever their number.
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .map_err(|e| format!("--threads {threads}: {e}"))?;
         let mut spec = Vec::new();
         for eps in [0.0, 0.05] {
-            let (pts, failed) = spectrum_sweep_with(&v, &spe, eps, ex::SPECTRUM_NU1, dissipation);
+            let (pts, failed) =
+                pool.install(|| spectrum_sweep_with(&v, &spe, eps, ex::SPECTRUM_NU1, dissipation));
             for (pe, why) in failed {
                 newton_failures.push(format!("eps = {eps}, P_e = {pe}: {why}"));
             }

@@ -9,6 +9,7 @@ use kamnf_kirchhoff::experiments::grid;
 use kamnf_kirchhoff::spectrum::{critical, Equilibrium};
 use kamnf_kirchhoff::Vehicle;
 use kamnf_plot::{Axis, Curve, Figure, Panel, Rule};
+use rayon::prelude::*;
 use serde::Serialize;
 
 #[derive(clap::Args, Clone, Debug)]
@@ -260,13 +261,18 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             kamnf_plot::ImageFormat::of(std::path::Path::new(file))
                 .map_err(|e| format!("--plot {e}"))?;
         }
-        let mut pts = Vec::new();
-        for pe in grid(lo, hi, n) {
-            let e = Equilibrium::new(v, se, pe)?;
-            let c = classify(&e, Some(&dets));
-            finite(&c, pe, se)?;
-            pts.push((pe, c));
-        }
+        // The points are independent: on every core, collected in order, and the first error
+        // in order reported, so the result does not depend on the number of threads.
+        let pts: Vec<Result<_, String>> = grid(lo, hi, n)
+            .into_par_iter()
+            .map(|pe| {
+                let e = Equilibrium::new(v, se, pe)?;
+                let c = classify(&e, Some(&dets));
+                finite(&c, pe, se)?;
+                Ok((pe, c))
+            })
+            .collect();
+        let pts: Vec<_> = pts.into_iter().collect::<Result<_, _>>()?;
         if let Some(file) = &a.plot {
             save_figure(&plot(&pts, &v, se), std::path::Path::new(file))?;
         }

@@ -3,12 +3,13 @@
 //! checked against these runs, are in `kamnf-paper` (`numerics`).
 
 use crate::dissipation::Dissipation;
-use crate::equilibria::persisting_with;
+use crate::equilibria::{persisting_with, Persisting};
 use crate::error::Error;
 use crate::hamiltonian::{Kirchhoff, State};
 use crate::params::Vehicle;
 use crate::spectrum::{Cx, Equilibrium};
 use crate::splitting::Splitting;
+use rayon::prelude::*;
 use serde::Serialize;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::time::Instant;
@@ -349,11 +350,18 @@ pub fn spectrum_sweep_with(
     nu1: f64,
     d: Dissipation,
 ) -> (Vec<SpectrumPoint>, Vec<(f64, Error)>) {
+    // The points are independent: on every core of the current rayon pool, kept in order.
+    let results: Vec<(f64, Result<Persisting, Error>)> = pes
+        .par_iter()
+        .map(|&pe| {
+            let m = Kirchhoff::new(*v, [nu1, 0.0, pe], SE);
+            (pe, persisting_with(&m, eps, d))
+        })
+        .collect();
     let mut ok = Vec::new();
     let mut failed = Vec::new();
-    for &pe in pes {
-        let m = Kirchhoff::new(*v, [nu1, 0.0, pe], SE);
-        match persisting_with(&m, eps, d) {
+    for (pe, r) in results {
+        match r {
             Ok(p) => ok.push(SpectrumPoint {
                 pe,
                 eps,

@@ -11,6 +11,7 @@ use kamnf_birkhoff::problem::Problem;
 use kamnf_birkhoff::solve::{float_dd, SolveError};
 use kamnf_poly::real::to_sci;
 use kamnf_poly::{Rat, Real, ToF64, DD};
+use rayon::prelude::*;
 
 /// One row of a scan: the parameter's value and what the normal form there gives.
 #[derive(Clone, Debug)]
@@ -127,7 +128,10 @@ pub fn scan(
     }
     let (da, db) = (<DD as Real>::from_rat(a), <DD as Real>::from_rat(b));
     let step = (db - da) / <DD as Real>::from_i64(points as i64 - 1);
-    (0..points)
+    // The points are independent: computed on every core, collected in order, and the first
+    // error in order reported, so the result does not depend on the number of threads.
+    let rows: Vec<Result<Row, ScanError>> = (0..points)
+        .into_par_iter()
         .map(|i| {
             at(
                 p,
@@ -136,7 +140,8 @@ pub fn scan(
                 order,
             )
         })
-        .collect()
+        .collect();
+    rows.into_iter().collect()
 }
 
 /// The trusted sign and the size of `D_index` at `x`: `None` where it is not distinguishable
@@ -175,55 +180,23 @@ pub fn roots(
     let xs: Vec<DD> = (0..=grid)
         .map(|i| da + step * <DD as Real>::from_i64(i as i64))
         .collect();
-    let signs: Vec<Option<(i32, f64)>> = xs
-        .iter()
-        .map(|&x| sign(p, param, x, index))
-        .collect::<Result<_, _>>()?;
-    let half = <DD as Real>::from_f64(0.5);
+    // Grid points, then brackets, are independent: each on any core, collected in order (and
+    // the first error in order reported), so the result does not depend on the number of threads.
+    let signs: Vec<Result<Option<(i32, f64)>, ScanError>> =
+        xs.par_iter().map(|&x| sign(p, param, x, index)).collect();
+    let signs: Vec<Option<(i32, f64)>> = signs.into_iter().collect::<Result<_, _>>()?;
+    let found: Vec<Result<Option<Root>, ScanError>> = (0..grid)
+        .into_par_iter()
+        .map(|i| match (signs[i], signs[i + 1]) {
+            (Some((sl, dl)), Some((sr, dr))) if sl != sr => {
+                bisect(p, param, index, (xs[i], dl, sl), (xs[i + 1], dr))
+            }
+            _ => Ok(None),
+        })
+        .collect();
     let mut out = Vec::new();
-    for i in 0..grid {
-        let (Some((sl, dl)), Some((sr, dr))) = (signs[i], signs[i + 1]) else {
-            continue;
-        };
-        if sl == sr {
-            continue;
-        }
-        let (mut lo, mut hi) = (xs[i], xs[i + 1]);
-        let start = dl.min(dr);
-        let mut last = start;
-        for _ in 0..120 {
-            let mid = half * (lo + hi);
-            if mid <= lo || mid >= hi {
-                break;
-            }
-            match sign(p, param, mid, index)? {
-                Some((s, d)) => {
-                    last = d;
-                    if s == sl {
-                        lo = mid
-                    } else {
-                        hi = mid
-                    }
-                }
-                None => break,
-            }
-            if Real::to_f64(hi - lo) <= 1e-31 * Real::to_f64(Real::abs(lo)) {
-                break;
-            }
-        }
-        if last > start {
-            // |D| grew towards the sign change: a pole, not a zero
-            continue;
-        }
-        let mid = half * (lo + hi);
-        let width = Real::to_f64(hi - lo);
-        let digits =
-            (-(width / Real::to_f64(Real::abs(mid))).log10()).min(<DD as Real>::DIGITS as f64);
-        out.push(Root {
-            value: mid,
-            digits,
-            bracket: (lo, hi),
-        });
+    for r in found {
+        out.extend(r?);
     }
     if out.is_empty() {
         return Err(ScanError::Input(format!(
@@ -231,4 +204,52 @@ pub fn roots(
         )));
     }
     Ok(out)
+}
+
+/// The root of `D_index` between `left = (x, |D|, sign)` and `right = (x, |D|)` (trusted
+/// opposite signs), by bisection in double-double; `None` for a pole (`|D|` grows as the
+/// bracket shrinks).
+fn bisect(
+    p: &Problem,
+    param: &str,
+    index: u32,
+    left: (DD, f64, i32),
+    right: (DD, f64),
+) -> Result<Option<Root>, ScanError> {
+    let half = <DD as Real>::from_f64(0.5);
+    let ((mut lo, dl, sl), (mut hi, dr)) = (left, right);
+    let start = dl.min(dr);
+    let mut last = start;
+    for _ in 0..120 {
+        let mid = half * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        match sign(p, param, mid, index)? {
+            Some((s, d)) => {
+                last = d;
+                if s == sl {
+                    lo = mid
+                } else {
+                    hi = mid
+                }
+            }
+            None => break,
+        }
+        if Real::to_f64(hi - lo) <= 1e-31 * Real::to_f64(Real::abs(lo)) {
+            break;
+        }
+    }
+    if last > start {
+        // |D| grew towards the sign change: a pole, not a zero
+        return Ok(None);
+    }
+    let mid = half * (lo + hi);
+    let width = Real::to_f64(hi - lo);
+    let digits = (-(width / Real::to_f64(Real::abs(mid))).log10()).min(<DD as Real>::DIGITS as f64);
+    Ok(Some(Root {
+        value: mid,
+        digits,
+        bracket: (lo, hi),
+    }))
 }
