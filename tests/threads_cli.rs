@@ -56,13 +56,8 @@ fn a_root_search_is_the_same_on_one_and_two_threads() {
 
 #[test]
 fn a_stability_sweep_is_the_same_on_one_and_two_threads() {
-    let out = same_on_one_and_two_threads(&[
-        "stability",
-        "--sweep-Pe",
-        "0:2.5:301",
-        "--format",
-        "json",
-    ]);
+    let out =
+        same_on_one_and_two_threads(&["stability", "--sweep-Pe", "0:2.5:301", "--format", "json"]);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["sweep"].as_array().map(Vec::len), Some(301));
 }

@@ -381,9 +381,12 @@ fn primitive(k: &[i64]) -> Vec<i64> {
 }
 
 /// A polynomial over C with real coefficients (to rounding) as one over the real subfield.
-fn real_poly<C: ComplexField>(p: &MPoly<C>, what: &str) -> Result<MPoly<C::Real>, Error> {
+pub(crate) fn real_poly<C: ComplexField>(
+    p: &MPoly<C>,
+    what: &str,
+) -> Result<MPoly<C::Real>, Error> {
     if let Some((_, c)) = p.terms().find(|(_, c)| !c.is_real()) {
-        return Err(Error::DivisionByZero(format!(
+        return Err(Error::Domain(format!(
             "complex coefficient {} in {what} of a real Hamiltonian",
             c.show(kamnf_poly::Style::Text)
         )));

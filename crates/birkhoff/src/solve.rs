@@ -25,7 +25,7 @@ use crate::linear_normal_form::{
 use crate::normal_form::NormalForm;
 use crate::problem::Problem;
 use crate::resonance::{parse_relations, Keep, Module};
-use crate::resonant_normal_form::{normalize_real_resonant, ResonantNormalForm};
+use crate::resonant_normal_form::{normalize_real_resonant, real_poly, ResonantNormalForm};
 use kamnf_poly::expr::Expr;
 use kamnf_poly::taylor::{expand_with, TaylorField};
 use kamnf_poly::{Field, Gauss, MPoly, Quad, Rat, Real, Ring, ToF64, Vars, DD};
@@ -200,7 +200,7 @@ where
         .action_parts()
         .map_err(engine)?
         .iter()
-        .map(|p| real_part(p))
+        .map(|p| real_poly(p, "an action part").map_err(engine))
         .collect::<Result<_, _>>()?;
     let invariants = match r.invariants() {
         None => None,
@@ -222,16 +222,6 @@ where
         first_degree: first,
         generators,
     }))
-}
-
-fn real_part<C: ComplexField>(p: &MPoly<C>) -> Result<MPoly<C::Real>, SolveError> {
-    if let Some((_, c)) = p.terms().find(|(_, c)| !c.is_real()) {
-        return Err(SolveError::Engine(format!(
-            "the engine: complex coefficient {} in an action part",
-            c.show(kamnf_poly::Style::Text)
-        )));
-    }
-    MPoly::from_terms(p.vars(), p.terms().map(|(e, c)| (e, c.re()))).map_err(engine)
 }
 
 /// The names of the normal coordinates: the problem's when `t` is the identity (the problem
