@@ -118,16 +118,11 @@ pub fn resonance_verdict<K: Sign>(
             return None;
         }
         return Some(ResonanceVerdict {
-            verdict: Verdict {
-                status: Status::Undecided,
-                theorem: None,
-                uses_normal_form: true,
-                statement: format!(
+            verdict: Verdict::undecided(format!(
                     "undecided here: this is a detuned normal form (the declared resonance k = {k:?} has k . omega = {:e} != 0), which describes the dynamics near the resonance but is not a Birkhoff normal form past degree {}; the stability verdict of these frequencies is that of a run without --resonance",
                     kw.to_f64(),
                     s - 1
-                ),
-            },
+                )),
             k: k.clone(),
             delta_squared: None,
             delta: None,
@@ -162,14 +157,9 @@ pub fn resonance_verdict<K: Sign>(
     };
     match s {
         2 => out(
-            Verdict {
-                status: Status::Undecided,
-                theorem: None,
-                uses_normal_form: true,
-                statement: format!(
+            Verdict::undecided(format!(
                     "undecided: {freq} is the 1:1 resonance with indefinite H2 (k = {k:?}, the 1:-1 resonance of a Hamiltonian Hopf bifurcation); no stability theorem for it is implemented"
-                ),
-            },
+                )),
             None,
         ),
         3 => {
@@ -181,16 +171,11 @@ pub fn resonance_verdict<K: Sign>(
                 .max(delta);
             if zero_within(&d2, biggest * biggest) {
                 return out(
-                    Verdict {
-                        status: Status::Undecided,
-                        theorem: None,
-                        uses_normal_form: true,
-                        statement: format!(
+                    Verdict::undecided(format!(
                             "undecided: {freq} is the 1:2 resonance (k = {k:?}) with indefinite H2, but the resonant cubic coefficient delta vanishes{}, so {} does not apply",
                             if K::EXACT { "" } else { " to the accuracy" },
                             Theorem::Resonance12.name()
-                        ),
-                    },
+                        )),
                     None,
                 );
             }
@@ -232,15 +217,10 @@ pub fn resonance_verdict<K: Sign>(
             let h4_text = Some(v.to_string());
             if zero_within(&diff, scale) {
                 return out(
-                    Verdict {
-                        status: Status::Undecided,
-                        theorem: None,
-                        uses_normal_form: true,
-                        statement: format!(
+                    Verdict::undecided(format!(
                             "undecided: {freq} is the 1:3 resonance (k = {k:?}) with indefinite H2 at the threshold of {}: {amplitude}",
                             Theorem::Resonance13.name()
-                        ),
-                    },
+                        )),
                     h4_text,
                 );
             }

@@ -188,16 +188,11 @@ pub fn verdict_float<R: Ring + ToF64>(
         };
     }
     let Some(first) = dets.iter().position(|d| d.nonzero) else {
-        return Verdict {
-            status: Status::Undecided,
-            theorem: None,
-            uses_normal_form: true,
-            statement: format!(
+        return Verdict::undecided(format!(
                 "undecided to order {}: omega1*omega2 < 0 and no twist determinant is distinguishable from 0 at {digits:.1} digits{}",
                 2 * nf.order,
                 if dets.is_empty() { " (none is computed at order 1)" } else { "" }
-            ),
-        };
+            ));
     };
     let d = &dets[first];
     let indices: Vec<u32> = dets.iter().map(|d| d.index).collect();
@@ -253,6 +248,18 @@ pub struct Verdict {
     pub statement: String,
 }
 
+impl Verdict {
+    /// No theorem applies; the statement says why (a verdict read off the normal form).
+    pub fn undecided(statement: String) -> Verdict {
+        Verdict {
+            status: Status::Undecided,
+            theorem: None,
+            uses_normal_form: true,
+            statement,
+        }
+    }
+}
+
 /// The verdict for a 2-degree-of-freedom normal form through H_2N with its determinants
 /// (from [`crate::determinants::determinants`]).
 pub fn verdict(nf: &NormalForm<Rat>, dets: &[Determinant<Rat>]) -> Verdict {
@@ -285,15 +292,10 @@ pub fn verdict(nf: &NormalForm<Rat>, dets: &[Determinant<Rat>]) -> Verdict {
                     .join(" = ")
             )
         };
-        return Verdict {
-            status: Status::Undecided,
-            theorem: None,
-            uses_normal_form: true,
-            statement: format!(
-                "undecided to order {}: omega1*omega2 < 0 (the quadratic part is indefinite) and {why}",
-                2 * nf.order
-            ),
-        };
+        return Verdict::undecided(format!(
+            "undecided to order {}: omega1*omega2 < 0 (the quadratic part is indefinite) and {why}",
+            2 * nf.order
+        ));
     };
     let d = &dets[first];
     let indices: Vec<u32> = dets.iter().map(|d| d.index).collect();
