@@ -63,7 +63,7 @@ fn a_stability_sweep_is_the_same_on_one_and_two_threads() {
 }
 
 #[test]
-fn the_spectrum_sweep_of_simulate_is_the_same_on_one_and_two_threads() {
+fn simulate_without_timings_is_the_same_on_one_and_two_threads() {
     let dir = std::env::temp_dir().join(format!("kamnf-threads-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let args = |t: &'static str| {
@@ -81,18 +81,21 @@ fn the_spectrum_sweep_of_simulate_is_the_same_on_one_and_two_threads() {
             t.into(),
             "--format".into(),
             "json".into(),
+            "--no-timings".into(),
             "--out-dir".into(),
             dir.to_str().unwrap().into(),
         ]
     };
-    let spectrum = |t: &'static str| {
+    let output = |t: &'static str| {
         let a = args(t);
         let a: Vec<&str> = a.iter().map(String::as_str).collect();
-        let v: serde_json::Value = serde_json::from_str(&run(&a, "4")).unwrap();
-        v["spectrum"].clone()
+        run(&a, "4")
     };
-    let one = spectrum("1");
-    assert_eq!(one.as_array().map(Vec::len), Some(80), "{one}");
-    assert_eq!(one, spectrum("2"));
+    let one = output("1");
+    let v: serde_json::Value = serde_json::from_str(&one).unwrap();
+    assert_eq!(v["spectrum"].as_array().map(Vec::len), Some(80), "{one}");
+    assert!(v.get("timings").is_none(), "{one}");
+    // the whole report, runs included, is the same bytes on one and on two threads
+    assert_eq!(one, output("2"));
     std::fs::remove_dir_all(&dir).ok();
 }

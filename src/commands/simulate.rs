@@ -144,6 +144,9 @@ pub struct Args {
     pub periods: f64,
     #[arg(long, value_enum, default_value_t = DataFormat::Text)]
     pub format: DataFormat,
+    /// leave out the wall-clock timings, so that the output is the same bytes on every run
+    #[arg(long)]
+    pub no_timings: bool,
 }
 
 #[derive(Serialize)]
@@ -162,7 +165,8 @@ struct Report {
     /// "dvf2" (the paper's R) or "dvf1".
     dissipation: Dissipation,
     statements: Vec<Statement>,
-    timings: Vec<Timing>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    timings: Option<Vec<Timing>>,
     files: Vec<String>,
     /// P_e values where Newton's method found no persisting equilibrium.
     newton_failures: Vec<String>,
@@ -385,13 +389,16 @@ fn single(a: &Args) -> Result<Outcome, String> {
         ..probe
     };
     let counter = AtomicU64::new(0);
-    let r = with_progress("run", spec.steps, &counter, || ex::run(v, &spec, &counter))?;
+    let mut r = with_progress("run", spec.steps, &counter, || ex::run(v, &spec, &counter))?;
+    if a.no_timings {
+        r.seconds = None;
+    }
     let text = match a.format {
         DataFormat::Json => single_json(v, &r)?,
         DataFormat::Text => format!(
             "One run at {}, dissipation eq. ({}): P_e = {}, eps = {}, q1 = {}, nu^a_1 = {}, dt = {}, {} periods ({} steps)\n\
              max r = {:.6}{}\nH(end) - H(0) = {:.6e}\nmax |L - L(0)| = {:.3e} (L = q1 p2 - q2 p1; conserved only at nu^a_1 = 0)\n\
-             {:.3} s, {:.3e} steps/s\n",
+             {}",
             a.vehicle.describe(),
             spec.dissipation.name(),
             num(pe),
@@ -406,8 +413,10 @@ fn single(a: &Args) -> Result<Outcome, String> {
                 .map_or(String::new(), |t| format!(" (stopped: r > .5 at t = {t:.6e})")),
             r.final_delta_h,
             r.max_delta_l,
-            r.seconds,
-            r.steps_done as f64 / r.seconds.max(1e-9)
+            match r.seconds {
+                Some(t) => format!("{t:.3} s, {:.3e} steps/s\n", r.steps_done as f64 / t.max(1e-9)),
+                None => String::new(),
+            }
         ),
     };
     Ok(Outcome { text, ok: true })
@@ -617,6 +626,15 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
         spec_out = spec.into_iter().flat_map(|s| s.1).collect();
     }
 
+    if a.no_timings {
+        for r in stab_out
+            .iter_mut()
+            .map(|s| &mut s.result)
+            .chain(&mut trans_out)
+        {
+            r.seconds = None;
+        }
+    }
     let ok = statements.iter().all(|s| s.verdict != Verdict::Fails);
     let text = match a.format {
         DataFormat::Json => json_out(&Report {
@@ -624,7 +642,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
             fraction,
             dissipation,
             statements,
-            timings,
+            timings: (!a.no_timings).then_some(timings),
             files,
             newton_failures,
             stabustab: stab_out,
@@ -664,12 +682,14 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
                     "no persisting equilibrium (skipped in the spectrum): {f}\n"
                 ));
             }
-            o.push_str("\nTimings:\n");
-            for t in &timings {
-                o.push_str(&format!(
-                    "  {}: {:.1} s, {} steps, {:.3e} steps/s on {} thread(s)\n",
-                    t.figure, t.seconds, t.steps, t.steps_per_second, t.threads
-                ));
+            if !a.no_timings {
+                o.push_str("\nTimings:\n");
+                for t in &timings {
+                    o.push_str(&format!(
+                        "  {}: {:.1} s, {} steps, {:.3e} steps/s on {} thread(s)\n",
+                        t.figure, t.seconds, t.steps, t.steps_per_second, t.threads
+                    ));
+                }
             }
             for f in &files {
                 o.push_str(&format!("wrote {f}\n"));

@@ -110,7 +110,9 @@ pub struct RunResult {
     pub final_delta_h: f64,
     /// max |q1 p2 - q2 p1 - L(0)| at the samples.
     pub max_delta_l: f64,
-    pub seconds: f64,
+    /// Wall-clock time of the run (`None` once a caller drops it for reproducible output).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seconds: Option<f64>,
 }
 
 /// Runs one simulation; `counter` is advanced by the steps done (for progress reports).
@@ -173,7 +175,7 @@ pub fn run(v: &Vehicle, spec: &RunSpec, counter: &AtomicU64) -> Result<RunResult
         steps_done: n,
         final_delta_h: dh,
         max_delta_l: max_dl,
-        seconds: start.elapsed().as_secs_f64(),
+        seconds: Some(start.elapsed().as_secs_f64()),
     })
 }
 
