@@ -3,6 +3,7 @@
 
 - z_pow10, q_pow10: f * (f + 1), f = (1 + x + y + z + t)^10, fmpz_mpoly and fmpq_mpoly;
 - z_pow20, q_pow20: the same with f = (1 + x + y + z + t)^20;
+- z_pow30: the same over Z with f = (1 + x + y + z + t)^30 (about 10 s a product: 5 runs);
 - param_grade8: two dense grade-8 polynomials in x, y, z, t whose coefficients are
   polynomials in f1, f2, mu divided by (f1+f2) or (f1-f2)^2. FLINT has no such coefficient
   ring, so the peer multiplies, in fmpq_mpoly with the 7 variables x, y, z, t, f1, f2, mu,
@@ -12,7 +13,9 @@
 Only the product is timed (f + 1 and the numerators are built beforehand). Before timing,
 every product's number of terms and a value are printed, to compare with the Rust output.
 
-Run: python3 bench/poly_flint.py  (needs python-flint; the tables were made with 0.9.0)
+Run: python3 bench/poly_flint.py [--threads N] [CASE ...]
+(needs python-flint; the tables were made with 0.9.0). --threads sets FLINT's thread count
+(flint.ctx.threads, default 1); CASE names select cases by substring (z_pow30, param, ...).
 """
 
 import statistics
@@ -87,20 +90,38 @@ def show(t):
 
 
 def main():
-    print(f"python-flint {flint.__version__}, python {sys.version.split()[0]}")
+    args = sys.argv[1:]
+    if "--threads" in args:
+        k = args.index("--threads")
+        flint.ctx.threads = int(args[k + 1])
+        del args[k : k + 2]
+
+    def wanted(name):
+        return not args or any(a in name for a in args)
+
+    print(f"python-flint {flint.__version__}, python {sys.version.split()[0]}, threads {flint.ctx.threads}")
     names = ("x", "y", "z", "t")
     results = []
-    for n in (10, 20):
+    for n, rings in ((10, "zq"), (20, "zq"), (30, "z")):
         for ring, ctx in (
             ("z", flint.fmpz_mpoly_ctx.get(names, "lex")),
             ("q", flint.fmpq_mpoly_ctx.get(names, "lex")),
         ):
+            if ring not in rings or not wanted(f"{ring}_pow{n}"):
+                continue
             x, y, z, t = ctx.gens()
             f = (1 + x + y + z + t) ** n
             g = f + 1
             p = f * g
             print(f"check {ring}_pow{n}: terms {len(p)} value_at_ones {p(1, 1, 1, 1)}")
-            results.append((f"{ring}_pow{n}", timeit(lambda: f * g)))
+            slow = n == 30
+            results.append(
+                (f"{ring}_pow{n}", timeit(lambda: f * g, min_time=0.0 if slow else 2.0, min_runs=5 if slow else 10))
+            )
+
+    if not wanted("param_grade8"):
+        report(results)
+        return
 
     ctx7 = flint.fmpq_mpoly_ctx.get(("x", "y", "z", "t", "f1", "f2", "mu"), "lex")
     gen = Lcg(42)
@@ -118,7 +139,10 @@ def main():
     )
     print(f"  (7-variable numerators: {len(na)} x {len(nb)} terms, product {len(p)} terms)")
     results.append(("param_grade8 (7-var fmpq_mpoly numerators)", timeit(lambda: na * nb)))
+    report(results)
 
+
+def report(results):
     print()
     for name, (mean, median, runs) in results:
         print(f"{name:45s} mean {show(mean):>12s}  median {show(median):>12s}  ({runs} runs)")

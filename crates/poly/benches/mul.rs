@@ -2,6 +2,8 @@
 //!
 //! - `z_pow10`, `q_pow10`: f * (f + 1) with f = (1 + x + y + z + t)^10 over Z and Q;
 //! - `z_pow20`, `q_pow20`: the same with f = (1 + x + y + z + t)^20;
+//! - `z_pow30`: the same over Z with f = (1 + x + y + z + t)^30 (sums of products pass
+//!   2^127: the three-word accumulator; about 10 s an iteration, so 10 flat samples);
 //! - `param_grade8`: two dense grade-8 polynomials in x, y, z, t (495 terms each) with
 //!   coefficients in Q[f1, f2, mu] divided by powers of f1 + f2 and f1 - f2 ([`Param`]);
 //! - `param_grade8_mul_param`: the same product through `kernel::mul_param`, which works over
@@ -210,14 +212,57 @@ fn bench_pow(c: &mut Criterion, n: u32) {
     });
 }
 
+/// f * (f + 1), f = (1 + x + y + z + t)^30, over Z: slow, so one iteration per sample.
+fn bench_pow30(c: &mut Criterion) {
+    let v = vars4();
+    let (fz, gz) = pow_case::<Int>(&v, 30);
+    check("z_pow30", &fz, &gz);
+    let mut g = c.benchmark_group("pow30");
+    g.sampling_mode(criterion::SamplingMode::Flat)
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(1))
+        .measurement_time(Duration::from_secs(1));
+    g.bench_function("z_pow30", |b| b.iter(|| black_box(&fz) * black_box(&gz)));
+    g.finish();
+}
+
+/// Whether the command line's filter (criterion's positional argument, read here as
+/// `|`-separated substrings) can select `name`: cases it cannot are not even set up, so that
+/// filtering out `z_pow30` also skips its check product.
+fn wanted(name: &str) -> bool {
+    let filters: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    filters.is_empty()
+        || filters
+            .iter()
+            .any(|f| f.split('|').any(|part| name.contains(part)))
+}
+
 fn main() {
     let mut c = Criterion::default()
         .sample_size(10)
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(2))
         .configure_from_args();
-    bench_pow(&mut c, 10);
-    bench_pow(&mut c, 20);
-    bench_param(&mut c);
+    for n in [10, 20] {
+        if wanted(&format!("z_pow{n}")) || wanted(&format!("q_pow{n}")) {
+            bench_pow(&mut c, n);
+        }
+    }
+    if wanted("pow30/z_pow30") {
+        bench_pow30(&mut c);
+    }
+    if [
+        "param_grade8",
+        "param_grade8_mul_param",
+        "q7_grade8_numerators",
+    ]
+    .iter()
+    .any(|n| wanted(n))
+    {
+        bench_param(&mut c);
+    }
     c.final_summary();
 }

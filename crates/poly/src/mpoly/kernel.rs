@@ -60,8 +60,25 @@ impl Acc<i64> for i128 {
 /// The largest dense accumulator, in entries.
 const DENSE_MAX: usize = 1 << 25;
 
+/// The most bytes of accumulator one chunk of the dense product uses: about half of the
+/// 1 MiB second-level cache of the machines kamnf is measured on, the other half for the
+/// operands' coefficients and offsets.
+const CHUNK_BYTES: usize = 1 << 19;
+
+/// Term products (`|a| * |b|`) from which a product is split across rayon's workers: below
+/// this, handing the chunks to other threads costs more than it saves.
+pub const PAR_MIN_PRODUCTS: usize = 1 << 18;
+
 /// Dense product, or `None` when the exponent box is too large for it to pay.
-pub fn mul_dense<C, A: Acc<C>>(
+///
+/// The output's Kronecker index is cut into chunks of consecutive indices that share the
+/// exponents of the leading variables (FLINT's `mul_array` does the same): a chunk receives
+/// exactly the products of one group of `a`'s terms (one value of those exponents) with
+/// one group of `b`'s, so it is summed in an array that stays in cache, and chunks are
+/// independent: large products hand them to rayon's workers. Within a chunk the products
+/// are added in the order of `a`'s terms, then `b`'s, whatever the number of threads, so
+/// the result does not depend on it (not even for floating-point coefficients).
+pub fn mul_dense<C: Sync, A: Acc<C> + Send>(
     a: (&[u64], &[C]),
     b: (&[u64], &[C]),
     l: &Layout,
@@ -109,31 +126,125 @@ pub fn mul_dense<C, A: Acc<C>>(
             .map(|i| l.exp(m, i) as usize * stride[i])
             .sum()
     };
-    let ia: Vec<usize> = a.0.iter().map(|&m| index(m)).collect();
-    let ib: Vec<usize> = b.0.iter().map(|&m| index(m)).collect();
-    let mut acc: Vec<A> = vec![A::zero(); size];
-    for (x, ca) in ia.iter().zip(a.1) {
-        let row = &mut acc[*x..];
-        for (y, cb) in ib.iter().zip(b.1) {
-            row[*y].add_mul(ca, cb);
+    // the chunk: the largest stride of a leading block of variables whose array fits
+    // CHUNK_BYTES (the whole box when it fits; one value of all but the last variable at
+    // least); indices in a chunk share their quotient by it
+    let entry = std::mem::size_of::<A>().max(1);
+    let spans: Vec<usize> = std::iter::once(size)
+        .chain(stride.iter().copied().take(n.saturating_sub(1)))
+        .collect();
+    let mut pick = spans
+        .iter()
+        .position(|&s| s.saturating_mul(entry) <= CHUNK_BYTES)
+        .unwrap_or(spans.len() - 1);
+    // fewer, larger chunks when the groups would be so small that pairing them costs more
+    // than the products they hold (sparse operands): at least 16 products a pair on average
+    let groups = |ms: &[u64], s: usize| {
+        let mut q = usize::MAX;
+        ms.iter()
+            .filter(|&&m| std::mem::replace(&mut q, index(m) / s) != q)
+            .count()
+    };
+    while pick > 0
+        && groups(a.0, spans[pick]).saturating_mul(groups(b.0, spans[pick])) > products / 16 + 1
+    {
+        pick -= 1;
+    }
+    let span = spans[pick].max(1);
+    // each operand as its offsets within a chunk and its groups of terms with one quotient
+    // (consecutive runs, descending as the terms are)
+    let split = |ms: &[u64]| -> (Vec<u32>, Vec<(usize, usize, usize)>) {
+        let mut off = Vec::with_capacity(ms.len());
+        let mut groups: Vec<(usize, usize, usize)> = Vec::new();
+        for (k, &m) in ms.iter().enumerate() {
+            let x = index(m);
+            off.push((x % span) as u32);
+            match groups.last_mut() {
+                Some(g) if g.0 == x / span => g.2 = k + 1,
+                _ => groups.push((x / span, k, k + 1)),
+            }
+        }
+        (off, groups)
+    };
+    let (oa, ga) = split(a.0);
+    let (ob, gb) = split(b.0);
+    // the chunks, descending: for each output quotient, its pairs of groups in a's order
+    let mut pairs: Vec<(usize, u32, u32)> = Vec::with_capacity(ga.len() * gb.len());
+    for (i, g) in ga.iter().enumerate() {
+        for (j, h) in gb.iter().enumerate() {
+            pairs.push((g.0 + h.0, i as u32, j as u32));
         }
     }
-    let mut exps = Vec::new();
-    let mut coeffs = Vec::new();
-    for (k, c) in acc.into_iter().enumerate().rev() {
-        if !c.is_zero() {
-            let mut e = vec![0u32; n];
-            let mut r = k;
-            for i in 0..n {
-                e[i] = (r / stride[i]) as u32;
-                r %= stride[i];
-            }
-            if let Some((p, deg)) = hom {
-                e[p - 1] = deg - e[..p - 1].iter().sum::<u32>();
-            }
-            exps.push(l.pack(&e).expect("exponents bounded by the box"));
-            coeffs.push(c);
+    pairs.sort_unstable_by_key(|&(q, i, j)| (Reverse(q), i, j));
+    let mut chunks: Vec<std::ops::Range<usize>> = Vec::new();
+    for (k, p) in pairs.iter().enumerate() {
+        match chunks.last_mut() {
+            Some(c) if pairs[c.start].0 == p.0 => c.end = k + 1,
+            _ => chunks.push(k..k + 1),
         }
+    }
+    let this_span = span;
+    // one chunk: sum its products, then read its non-zero entries off in descending order
+    let run = |buf: &mut Vec<A>, c: &std::ops::Range<usize>| -> (Vec<u64>, Vec<A>) {
+        let span = this_span;
+        if buf.len() < span {
+            buf.resize(span, A::zero());
+        }
+        let (mut hi, mut lo) = (0usize, usize::MAX);
+        for &(_, gi, gj) in &pairs[c.clone()] {
+            let (g, h) = (ga[gi as usize], gb[gj as usize]);
+            let (ao, ac) = (&oa[g.1..g.2], &a.1[g.1..g.2]);
+            let (bo, bc) = (&ob[h.1..h.2], &b.1[h.1..h.2]);
+            // descending offsets: the first products are the highest
+            hi = hi.max(ao[0] as usize + bo[0] as usize);
+            lo = lo.min(ao[ao.len() - 1] as usize + bo[bo.len() - 1] as usize);
+            for (x, ca) in ao.iter().zip(ac) {
+                let row = &mut buf[*x as usize..];
+                for (y, cb) in bo.iter().zip(bc) {
+                    row[*y as usize].add_mul(ca, cb);
+                }
+            }
+        }
+        let q = pairs[c.start].0;
+        let (mut exps, mut coeffs) = (Vec::new(), Vec::new());
+        for k in (lo..=hi).rev() {
+            let v = std::mem::replace(&mut buf[k], A::zero());
+            if !v.is_zero() {
+                let mut r = q * span + k;
+                let mut e = vec![0u32; n];
+                for i in 0..n {
+                    e[i] = (r / stride[i]) as u32;
+                    r %= stride[i];
+                }
+                if let Some((p, deg)) = hom {
+                    e[p - 1] = deg - e[..p - 1].iter().sum::<u32>();
+                }
+                exps.push(l.pack(&e).expect("exponents bounded by the box"));
+                coeffs.push(v);
+            }
+        }
+        (exps, coeffs)
+    };
+    let parts: Vec<(Vec<u64>, Vec<A>)> =
+        if products >= PAR_MIN_PRODUCTS && chunks.len() > 1 && rayon::current_num_threads() > 1 {
+            use rayon::prelude::*;
+            chunks
+                .par_iter()
+                .with_max_len(1)
+                .map_init(Vec::new, run)
+                .collect()
+        } else {
+            let mut buf = Vec::new();
+            chunks.iter().map(|c| run(&mut buf, c)).collect()
+        };
+    if parts.len() == 1 {
+        return parts.into_iter().next();
+    }
+    let total = parts.iter().map(|p| p.0.len()).sum();
+    let (mut exps, mut coeffs) = (Vec::with_capacity(total), Vec::with_capacity(total));
+    for (e, c) in parts {
+        exps.extend(e);
+        coeffs.extend(c);
     }
     Some((exps, coeffs))
 }
@@ -204,7 +315,7 @@ pub fn mul_heap<C, A: Acc<C>>(
 }
 
 /// Dense when it pays, heap otherwise.
-pub fn mul_with<C, A: Acc<C>>(
+pub fn mul_with<C: Sync, A: Acc<C> + Send>(
     a: (&[u64], &[C]),
     b: (&[u64], &[C]),
     l: &Layout,
@@ -219,7 +330,7 @@ pub fn mul_generic<R: Ring>(a: TermsRef<'_, R>, b: TermsRef<'_, R>, l: &Layout) 
 }
 
 /// Z: when every coefficient is a machine word and no sum can pass 2^126, accumulate
-/// `i64 * i64` products in `i128`; when the coefficients are a few words long, accumulate
+/// `i64 * i64` products in `i128`, and in three words ([`Wide<3>`]) up to 2^190; when the coefficients are a few words long, accumulate
 /// exact multi-word products in fixed-width two's-complement words ([`Limbs`], [`Wide`]);
 /// past that, fall back to big integers.
 pub fn mul_int(a: TermsRef<'_, Int>, b: TermsRef<'_, Int>, l: &Layout) -> Terms<Int> {
@@ -232,6 +343,12 @@ pub fn mul_int(a: TermsRef<'_, Int>, b: TermsRef<'_, Int>, l: &Layout) -> Terms<
         if let (Some(sa), Some(sb)) = (small(a.1), small(b.1)) {
             let (e, c) = mul_with::<i64, i128>((a.0, &sa), (b.0, &sb), l);
             return (e, c.into_iter().map(Int::from_i128).collect());
+        }
+    }
+    if need <= 191 {
+        if let (Some(sa), Some(sb)) = (small(a.1), small(b.1)) {
+            let (e, c) = mul_with::<i64, Wide<3>>((a.0, &sa), (b.0, &sb), l);
+            return (e, c.into_iter().map(Wide::to_int).collect());
         }
     }
     // the smallest (input words, sum words) that holds both
@@ -326,6 +443,30 @@ impl<const L: usize, const A: usize> Acc<Limbs<L>> for Wide<A> {
     }
     fn is_zero(&self) -> bool {
         self.0.iter().all(|&w| w == 0)
+    }
+}
+
+/// Machine-word coefficients whose sums pass `i128`: each `i64 * i64` product added to three
+/// two's-complement words (FLINT's three-limb accumulation), the top word taking the sign
+/// extension of the product and the carry.
+impl Acc<i64> for Wide<3> {
+    fn zero() -> Self {
+        Wide([0; 3])
+    }
+    #[inline(always)]
+    fn add_mul(&mut self, a: &i64, b: &i64) {
+        let p = *a as i128 * *b as i128;
+        let w = &mut self.0;
+        let low = (w[1] as u128) << 64 | w[0] as u128;
+        let (s, carry) = low.overflowing_add(p as u128);
+        w[0] = s as u64;
+        w[1] = (s >> 64) as u64;
+        w[2] = w[2]
+            .wrapping_add((p >> 127) as u64)
+            .wrapping_add(carry as u64);
+    }
+    fn is_zero(&self) -> bool {
+        self.0 == [0; 3]
     }
 }
 
@@ -733,6 +874,102 @@ mod tests {
         let p = mul_int((&a, &b), (&a, &[big("2147483648")]), &l);
         assert_eq!(p.1, vec![big("-9223372036854775808")]);
         assert!(matches!(p.1[0], Int::Small(_)));
+    }
+
+    /// (1 + x + y + z + t)^k as sorted integer terms, coefficients in -4..=6 (never 0) times `scale`.
+    fn pow4(k: u32, scale: i64) -> (Layout, Vec<u64>, Vec<Int>) {
+        let l = Layout::new(4).unwrap();
+        let mut t: Vec<(u64, Int)> = Vec::new();
+        for a in 0..=k {
+            for b in 0..=k - a {
+                for c in 0..=k - a - b {
+                    for d in 0..=k - a - b - c {
+                        // a term that depends on every exponent, with both signs
+                        let v = (a * 7 + b * 5 + c * 3 + d) as i64 % 11 - 4;
+                        let v = if v == 0 { 6 } else { v };
+                        t.push((l.pack(&[a, b, c, d]).unwrap(), Int::from(v * scale)));
+                    }
+                }
+            }
+        }
+        t.sort_by_key(|x| Reverse(x.0));
+        let (e, c) = t.into_iter().unzip();
+        (l, e, c)
+    }
+
+    #[test]
+    fn chunked_dense_agrees_with_heap_on_one_and_two_threads() {
+        // 715 x 715 terms: more products than PAR_MIN_PRODUCTS, a box (19^4 entries of 16
+        // bytes) larger than one chunk
+        let (l, e, c) = pow4(9, 1);
+        assert!(c.len() * c.len() >= PAR_MIN_PRODUCTS);
+        let small: Vec<i64> = c.iter().map(|x| x.as_i64().unwrap()).collect();
+        let heap = mul_heap::<i64, i128>((&e, &small), (&e, &small), &l);
+        let pool = |k| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(k)
+                .build()
+                .unwrap()
+        };
+        let dense =
+            |k| pool(k).install(|| mul_dense::<i64, i128>((&e, &small), (&e, &small), &l).unwrap());
+        let (one, two) = (dense(1), dense(2));
+        assert_eq!(one, heap);
+        assert_eq!(one, two);
+        // the same through the public kernel, and for a ring accumulating in itself
+        let int = |k| pool(k).install(|| mul_int((&e, &c), (&e, &c), &l));
+        assert_eq!(int(1), int(2));
+        let generic = |k| {
+            pool(k).install(|| {
+                mul_dense::<Int, RingAcc<Int>>((&e, &c), (&e, &c), &l)
+                    .unwrap()
+                    .1
+                    .into_iter()
+                    .map(|x| x.0)
+                    .collect::<Vec<_>>()
+            })
+        };
+        assert_eq!(generic(2), int(1).1);
+        // floating point: the same bits on one and two threads
+        let f: Vec<f64> = small.iter().map(|&x| x as f64 / 3.0).collect();
+        let float = |k| {
+            pool(k).install(|| {
+                let (e, c) = mul_dense::<f64, RingAcc<f64>>((&e, &f), (&e, &f), &l).unwrap();
+                (e, c.into_iter().map(|x| x.0.to_bits()).collect::<Vec<_>>())
+            })
+        };
+        assert_eq!(float(1), float(2));
+    }
+
+    #[test]
+    fn three_word_sums_agree_with_naive() {
+        // machine-word coefficients near 2^62 whose sums of products pass 2^127
+        let (l, e, c) = pow4(3, i64::MAX / 6);
+        let need = 2 * c.iter().map(|x| x.bits()).max().unwrap() + 7;
+        assert!((128..=191).contains(&need));
+        let want = naive((&e, &c), (&e, &c), &l);
+        assert!(want.iter().any(|(_, x)| x.bits() > 127));
+        let got = mul_int((&e, &c), (&e, &c), &l);
+        assert_eq!(got.0.into_iter().zip(got.1).collect::<Vec<_>>(), want);
+        let small: Vec<i64> = c.iter().map(|x| x.as_i64().unwrap()).collect();
+        let heap = mul_heap::<i64, Wide<3>>((&e, &small), (&e, &small), &l);
+        let heap: Vec<(u64, Int)> = heap
+            .0
+            .into_iter()
+            .zip(heap.1.into_iter().map(Wide::to_int))
+            .collect();
+        assert_eq!(heap, want);
+        // i64::MIN squared, summed with itself: 2^127 exactly
+        let l1 = Layout::new(1).unwrap();
+        let (m, x) = (
+            vec![l1.pack(&[1]).unwrap(), l1.pack(&[0]).unwrap()],
+            vec![Int::from(i64::MIN), Int::from(i64::MIN)],
+        );
+        let p = mul_int((&m, &x), (&m, &x), &l1);
+        let two127 = "170141183460469231731687303715884105728"
+            .parse::<Int>()
+            .unwrap();
+        assert_eq!(p.1[1], two127);
     }
 
     #[test]
