@@ -29,6 +29,21 @@ pub enum Int {
     Big(BigInt),
 }
 
+/// The gcd of two big values by dashu's Lehmer gcd: num-bigint's binary gcd shifts its
+/// operands bit by bit, and was 75-80 % of the symbolic normal form's samples (issue 15).
+/// The conversions both ways copy the words, linear against the gcd's quadratic time.
+fn big_gcd(a: &BigInt, b: &BigInt) -> BigInt {
+    use dashu_int::ops::Gcd;
+    let to = |x: &BigInt| dashu_int::UBig::from_words(&x.magnitude().to_u64_digits());
+    let g = to(a).gcd(to(b));
+    let digits: Vec<u32> = g
+        .as_words()
+        .iter()
+        .flat_map(|&w| [w as u32, (w >> 32) as u32])
+        .collect();
+    BigInt::from_biguint(num_bigint::Sign::Plus, num_bigint::BigUint::new(digits))
+}
+
 impl Int {
     /// Canonical form of a big value.
     pub fn from_big(b: BigInt) -> Int {
@@ -87,6 +102,7 @@ impl Int {
                     .expect("remainder below a word");
                 Int::from_i128(m.gcd(&r) as i128)
             }
+            (Int::Big(a), Int::Big(b)) => Int::from_big(big_gcd(a, b)),
             _ => Int::from_big(self.to_big().gcd(&other.to_big())),
         }
     }

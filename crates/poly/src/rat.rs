@@ -41,7 +41,21 @@ impl Rat {
         }
         Some(match (&n, &d) {
             (Int::Small(a), Int::Small(b)) => Rat::from_i128(*a as i128, *b as i128),
-            _ => Rat::from_big(BigRational::new(n.to_big(), d.to_big())),
+            // through Int::gcd (a big value against a word by one remainder; two big values
+            // by dashu's gcd), not BigRational's binary gcd
+            _ => {
+                let g = n.gcd(&d);
+                let (n, d) = if g.is_one() {
+                    (n, d)
+                } else {
+                    (n.div_exact(&g), d.div_exact(&g))
+                };
+                if d.is_negative() {
+                    Rat::from_reduced(n.neg(), d.neg())
+                } else {
+                    Rat::from_reduced(n, d)
+                }
+            }
         })
     }
     /// `n / d` reduced, for `d != 0`, from 128-bit intermediates.
