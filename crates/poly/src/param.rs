@@ -291,6 +291,13 @@ impl Param {
         if let Some(s) = &self.space {
             for f in &s.factors {
                 let mut a = 0;
+                if let Some(r) = binomial_root(f) {
+                    // a factor x_i + c x_j: every power at once, line by line
+                    let (k, q) = div_binomial_power(&rest, r);
+                    rest = q;
+                    up.push(k);
+                    continue;
+                }
                 while !rest.is_constant() {
                     match rest.div_exact(f) {
                         Some(q) => {
@@ -311,6 +318,90 @@ impl Param {
             down: self.den.clone(),
         }
     }
+}
+
+/// `(i, j, c)` when `f = x_i + c x_j` with `c = ±1` (as the paper's factors f1 ± f2 are).
+fn binomial_root(f: &MPoly<Rat>) -> Option<(usize, usize, i64)> {
+    let terms: Vec<(Vec<u32>, &Rat)> = f.terms().collect();
+    let [(e0, c0), (e1, c1)] = terms.as_slice() else {
+        return None;
+    };
+    let single = |e: &[u32]| {
+        (e.iter().sum::<u32>() == 1).then(|| e.iter().position(|&k| k == 1).expect("one"))
+    };
+    let (i, j) = (single(e0)?, single(e1)?);
+    let unit = |c: &Rat| (c.abs() == Rat::one()).then(|| if c.is_negative() { -1 } else { 1 });
+    let (u0, u1) = (unit(c0)?, unit(c1)?);
+    Some((i, j, u0 * u1))
+}
+
+/// The largest `k` with `(x_i + c x_j)^k | p` (0 for a constant `p`), and `p / (x_i + c x_j)^k`.
+/// On each line of monomials with the same other exponents and the same `e_i + e_j = s`,
+/// `p` is a binary form `sum_t P[t] x_i^t x_j^(s-t)`, and dividing by the factor is the
+/// synthetic division `Q[t-1] = P[t] - c Q[t]` from the top, exact when it ends with
+/// `P[0] = c Q[0]`; `k` is the least number of exact divisions over the lines.
+fn div_binomial_power(p: &MPoly<Rat>, (i, j, c): (usize, usize, i64)) -> (u32, MPoly<Rat>) {
+    use std::collections::BTreeMap;
+    let mut lines: BTreeMap<(Vec<u32>, u32), Vec<Rat>> = BTreeMap::new();
+    for (mut e, q) in p.terms() {
+        let t = std::mem::take(&mut e[i]);
+        let s = t + std::mem::take(&mut e[j]);
+        let line = lines
+            .entry((e, s))
+            .or_insert_with(|| vec![Rat::zero(); s as usize + 1]);
+        line[t as usize] = q.clone();
+    }
+    let once = |pl: &[Rat]| -> Option<Vec<Rat>> {
+        let s = pl.len() - 1;
+        if s == 0 {
+            return None;
+        }
+        let mut ql = vec![Rat::zero(); s];
+        ql[s - 1] = pl[s].clone();
+        for t in (1..s).rev() {
+            ql[t - 1] = if c > 0 {
+                pl[t].sub(&ql[t])
+            } else {
+                pl[t].add(&ql[t])
+            };
+        }
+        let last = if c > 0 { ql[0].clone() } else { ql[0].neg() };
+        (pl[0] == last).then_some(ql)
+    };
+    let mut k = u32::MAX;
+    // per line: its key and the quotients after 0, 1, ... exact divisions
+    type Divided = ((Vec<u32>, u32), Vec<Vec<Rat>>);
+    let mut quotients: Vec<Divided> = Vec::with_capacity(lines.len());
+    for (key, line) in lines {
+        let mut seq = vec![line];
+        while (seq.len() as u32) <= k {
+            match once(seq.last().expect("one")) {
+                Some(q) => seq.push(q),
+                None => break,
+            }
+        }
+        k = k.min(seq.len() as u32 - 1);
+        quotients.push((key, seq));
+    }
+    if k == 0 || quotients.is_empty() {
+        return (0, p.clone());
+    }
+    let mut out: Vec<(Vec<u32>, Rat)> = Vec::with_capacity(p.len());
+    for ((e, s), mut seq) in quotients {
+        let ql = seq.swap_remove(k as usize);
+        for (t, q) in ql.into_iter().enumerate() {
+            if !q.is_zero() {
+                let mut x = e.clone();
+                x[i] = t as u32;
+                x[j] = s - k - t as u32;
+                out.push((x, q));
+            }
+        }
+    }
+    (
+        k,
+        MPoly::from_terms(p.vars(), out).expect("smaller exponents"),
+    )
 }
 
 /// See [`Param::factored`].
@@ -579,6 +670,33 @@ mod tests {
             assert!(qa.denom().is_one() && qb.denom().is_one());
             assert!(qa.numer().gcd(&qb.numer()).is_one());
         }
+    }
+
+    /// The line-by-line division agrees with the general one for both designated factors, at
+    /// every multiplicity 0..=3 of each.
+    #[test]
+    fn vanishing_test_agrees_with_division() {
+        let s = s();
+        let v = s.vars().clone();
+        let x = |i| MPoly::<Rat>::var(&v, i);
+        let base = x(0).pow(3).scale(&Rat::from(5)) - &x(1) * &x(2) + x(0) * x(1).pow(2)
+            - MPoly::constant(&v, Rat::from(7));
+        for (k, f) in s.factors().iter().enumerate() {
+            let root = binomial_root(f).expect("a1 + a2 and a1 - a2 are binomials");
+            let other = &s.factors()[1 - k];
+            for a in 0..=3u32 {
+                for b in 0..=2u32 {
+                    let p = &(&base * &f.pow(a)) * &other.pow(b);
+                    let (m, q) = div_binomial_power(&p, root);
+                    assert_eq!(m, a, "{k} {a} {b}");
+                    assert_eq!(q, &base * &other.pow(b));
+                    let q = Param::from_poly(&s, p);
+                    assert_eq!(q.factored().up[k], a, "multiplicity of factor {k}");
+                }
+            }
+        }
+        assert!(binomial_root(&(x(0) + x(1).scale(&Rat::from(2)))).is_none());
+        assert!(binomial_root(&(x(0) * x(1) + x(2))).is_none());
     }
 
     #[test]
