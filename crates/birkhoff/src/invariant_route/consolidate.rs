@@ -168,14 +168,18 @@ pub fn symbolic_fast_with(
     // order j + 2, so order j + 1 is complete (the test below pins this)
     let divisions = std::cell::Cell::new(0u32);
     let on_step = std::cell::RefCell::new(on_step);
-    let (h, g) = crate::invariant_route::reversible::normalize(&parts, |p| {
-        let c = divisions.get();
-        divisions.set(c + 1);
-        if c.is_multiple_of(2) {
-            (on_step.borrow_mut())(1 + c / 2, n);
-        }
-        p.scale_frac(1, 4)
-    });
+    let (h, g) = crate::invariant_route::reversible::normalize_threads(
+        &parts,
+        |p| {
+            let c = divisions.get();
+            divisions.set(c + 1);
+            if c.is_multiple_of(2) {
+                (on_step.borrow_mut())(1 + c / 2, n);
+            }
+            p.scale_frac(1, 4)
+        },
+        threads(),
+    );
     (on_step.borrow_mut())(n, n);
     let p = Params::symbolic();
     Ok(NormalForm {
@@ -189,6 +193,17 @@ pub fn symbolic_fast_with(
             Generators::None
         },
     })
+}
+
+/// The threads of the consolidated route's brackets: `KAMNF_THREADS` when set to a positive
+/// integer (1 = serial), else the machine's parallelism, at most 2 (a Lie step has few
+/// brackets, of uneven size). The result is the same on any number of threads.
+pub fn threads() -> usize {
+    std::env::var("KAMNF_THREADS")
+        .ok()
+        .and_then(|s| s.trim().parse::<usize>().ok())
+        .filter(|&t| t >= 1)
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |t| t.get().min(2)))
 }
 
 /// The generating functions `G_k = v3 g_k` of the consolidated route as polynomials in
@@ -334,5 +349,30 @@ mod tests {
         let mut none = Vec::new();
         assert!(symbolic_fast_with(1, false, &mut |k, of| none.push((k, of))).is_err());
         assert!(none.is_empty());
+    }
+}
+
+#[cfg(test)]
+mod thread_tests {
+    use super::*;
+
+    /// The brackets of a Lie step on one or two threads give the same numerators and
+    /// denominators, generating functions included.
+    #[test]
+    fn one_and_two_threads_give_the_same_normal_form() {
+        let n = 9;
+        let h = even_hamiltonian(n);
+        let parts: Vec<CdPoly> = (0..=n)
+            .map(|d| CdPoly::from_rat(&h.weighted_part(&[1, 1, 1, 0, 0], d as u64)))
+            .collect();
+        let run = |t| {
+            crate::invariant_route::reversible::normalize_threads(&parts, |p| p.scale_frac(1, 4), t)
+        };
+        let ((h1, g1), (h2, g2)) = (run(1), run(2));
+        for (x, y) in h1.iter().zip(&h2).chain(g1.iter().zip(&g2)) {
+            assert_eq!(x.numer(), y.numer());
+            assert_eq!(x.denom(), y.denom());
+        }
+        assert!(!h1[n as usize].is_zero());
     }
 }

@@ -98,7 +98,7 @@ pub fn odd_to_invariants<R: Ring>(g: &MPoly<R>, v: &Arc<Vars>) -> MPoly<R> {
 /// What the normalisation needs of a polynomial in the even representation; implemented by
 /// [`MPoly`] over any [`Scalar`] and by [`CdPoly`] (integer numerator over a
 /// common denominator).
-pub trait EvenPoly: Clone {
+pub trait EvenPoly: Clone + Send + Sync {
     fn zero_like(&self) -> Self;
     fn is_zero(&self) -> bool;
     fn add(&self, o: &Self) -> Self;
@@ -253,6 +253,55 @@ impl<P: EvenPoly> Bracket<P> {
 ///
 /// `div_omega` divides by `Omega` (a rational at a point, `num/den` after consolidation).
 pub fn normalize<P: EvenPoly>(parts: &[P], div_omega: impl Fn(&P) -> P) -> (Vec<P>, Vec<P>) {
+    normalize_threads(parts, div_omega, 1)
+}
+
+/// `f(x)` for every item, on up to `threads` threads, in the order of the items. Each result
+/// is computed by the same exact operations on whichever thread takes it, so the output does
+/// not depend on the number of threads. Items are taken last first (the callers list them
+/// by increasing degree, so the largest start first).
+pub fn map_par<T: Sync, R: Send>(
+    items: &[T],
+    threads: usize,
+    f: impl Fn(&T) -> R + Sync,
+) -> Vec<R> {
+    if threads <= 1 || items.len() <= 1 {
+        return items.iter().map(f).collect();
+    }
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::Mutex;
+    let next = AtomicUsize::new(0);
+    let slots: Vec<Mutex<Option<R>>> = items.iter().map(|_| Mutex::new(None)).collect();
+    std::thread::scope(|s| {
+        for _ in 0..threads.min(items.len()) {
+            s.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::Relaxed);
+                if i >= items.len() {
+                    break;
+                }
+                let idx = items.len() - 1 - i;
+                let r = f(&items[idx]);
+                *slots[idx].lock().expect("no thread panicked") = Some(r);
+            });
+        }
+    });
+    slots
+        .into_iter()
+        .map(|m| {
+            m.into_inner()
+                .expect("no thread panicked")
+                .expect("every item was taken")
+        })
+        .collect()
+}
+
+/// [`normalize`] with the brackets of each Lie step (one per degree) on up to `threads`
+/// threads; the result is the same on any number of threads.
+pub fn normalize_threads<P: EvenPoly>(
+    parts: &[P],
+    div_omega: impl Fn(&P) -> P,
+    threads: usize,
+) -> (Vec<P>, Vec<P>) {
     let n = parts.len() - 1;
     let zero = parts[0].zero_like();
     let mut parts = parts.to_vec();
@@ -267,19 +316,21 @@ pub fn normalize<P: EvenPoly>(parts: &[P], div_omega: impl Fn(&P) -> P) -> (Vec<
         // j = 1: {G, H_1} = N_k - H_k is known; {G, H_d} for d >= 2
         let mut term: Vec<P> = vec![zero.clone(); n + 1];
         term[k] = dk;
-        for d in 2..=n - shift {
-            term[d + shift] = term[d + shift].add(&br.apply(&parts[d]));
+        let ds: Vec<usize> = (2..=n - shift).collect();
+        let first = map_par(&ds, threads, |&d| br.apply(&parts[d]));
+        for (d, b) in ds.into_iter().zip(first) {
+            term[d + shift] = term[d + shift].add(&b);
         }
         let mut acc = std::mem::take(&mut parts);
         for j in 1i64.. {
             if j > 1 {
                 let mut next: Vec<P> = vec![zero.clone(); n + 1];
                 let mut any = false;
-                for d in k..=n {
-                    if d + shift > n || term[d].is_zero() {
-                        continue;
-                    }
-                    let b = br.apply(&term[d]).scale_frac(1, j);
+                let ds: Vec<usize> = (k..=n)
+                    .filter(|&d| d + shift <= n && !term[d].is_zero())
+                    .collect();
+                let done = map_par(&ds, threads, |&d| br.apply(&term[d]).scale_frac(1, j));
+                for (d, b) in ds.into_iter().zip(done) {
                     any |= !b.is_zero();
                     next[d + shift] = b;
                 }
