@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """FLINT peer of crates/birkhoff/benches/normal_form.rs: the symbolic normal form H2..H_{2N}
-of eq. (HamToBeNormaled), symbolic in f1, f2, mu, by the same algorithm as kamnf's
-`consolidate::symbolic_fast` (modules consolidate and charge of crates/birkhoff), written to
-be strong on FLINT:
+of eq. (HamToBeNormaled), symbolic in f1, f2, mu: the same normal form as kamnf's
+`consolidate::symbolic_fast` (which runs the even representation of module reversible of
+crates/birkhoff), by the design that is strongest on FLINT:
 
 1. time scaling and homogeneity: compute H/(f1+f2) at G = f1 - f2 = 1 with m = mu/F,
    F = f1 + f2 (one parameter fewer), a polynomial over Q in (w1, w2, v4, F, m);
@@ -23,18 +23,19 @@ be strong on FLINT:
    (w1, w2) monomial a numerator polynomial in f1, f2, mu over the smallest powers of
    f1 + f2 and f1 - f2 that clear it (kamnf's canonical Param form).
 
-Denominators: every component of a grade is an fmpz_mpoly over the grade's one integer
-denominator D_d (default mode), fixed before the Lie series: D_d = L^(2(d-2)) with
+Denominators: by default the components are fmpq_mpoly (FLINT's content times an integer
+polynomial). `--one-denominator` makes every component of a grade an fmpz_mpoly over the
+grade's one integer denominator D_d, fixed before the Lie series: D_d = L^(2(d-2)) with
 L = 4 lcm(1..N) for d >= 2 (so a generator over D_k 4c divides D_k L, a bracket of grades
 k and d lands exactly over D_(k+d-1) / L, and the 1/j of the series is absorbed by the spare
-L): additions never rescale. `--fmpq` uses fmpq_mpoly components instead (FLINT's content
-handling) for comparison.
+L): additions never rescale; measured 2 to 4 times slower (the fixed powers of L make the
+integers far longer than the true denominators, which are small).
 
 Prints, per order, a check line (number of terms of every H_{2k} in (w1, w2), and the value
 of H_{2N} at w1 = 1, w2 = 2, f1 = 3, f2 = 1, mu = 1/2) that the Rust benchmark prints too,
 then the time (median of several runs).
 
-Run: python3 bench/nf_flint.py [--fmpq] [orders...]   (default: 4 8 12 16; python-flint 0.9.0)
+Run: python3 bench/nf_flint.py [--one-denominator] [orders...]   (default: 4 8 12 16; python-flint 0.9.0)
 """
 
 import statistics
