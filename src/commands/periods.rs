@@ -9,20 +9,50 @@ use kamnf_birkhoff::invariant_route::route::MAX_ORDER;
 use kamnf_periodcheck::nf_period::NfNumeric;
 use kamnf_periodcheck::plot::{figure, Measured};
 use kamnf_periodcheck::reduced::Coords;
-use kamnf_periodcheck::table::{compute, Config, Table};
-use kamnf_periodcheck::{input, Working, DD};
-use kamnf_poly::real::{to_fixed, to_sci};
+use kamnf_periodcheck::table::{compute, correct_digits, Config, Table};
+use kamnf_periodcheck::{input, Mp, Working, DD};
 use kamnf_poly::{MPoly, Param};
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 
-/// `--precision`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+/// `--precision`: f64, double-double or a number of bits.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Precision {
     #[default]
     F64,
-    /// double-double, about 32 digits
+    /// double-double (106 bits)
     Dd,
+    /// A binary multiprecision float with this many significand bits (one of
+    /// [`kamnf_periodcheck::mp::BITS_OFFERED`]).
+    Bits(usize),
+}
+
+/// Reads `--precision`: `f64`, `dd` or a number of bits that
+/// [`kamnf_periodcheck::mp::BITS_OFFERED`] lists.
+pub fn parse_precision(s: &str) -> Result<Precision, String> {
+    let offered = kamnf_periodcheck::mp::BITS_OFFERED;
+    let list = || {
+        offered
+            .iter()
+            .map(|b| b.to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    match s.trim() {
+        "f64" => Ok(Precision::F64),
+        "dd" => Ok(Precision::Dd),
+        t => match t.parse::<usize>() {
+            Ok(b) if offered.contains(&b) => Ok(Precision::Bits(b)),
+            Ok(b) => Err(format!(
+                "{b} bits is not offered: the multiprecision widths are {}",
+                list()
+            )),
+            Err(_) => Err(format!(
+                "'{t}' is not a precision: f64, dd or a number of bits ({})",
+                list()
+            )),
+        },
+    }
 }
 
 #[derive(clap::Args, Clone, Debug)]
@@ -56,8 +86,15 @@ pub struct Args {
     /// Comma-separated even orders 2i of the normal forms H^nf_2i
     #[arg(long, default_value = "4,6,8")]
     pub orders: String,
-    #[arg(long, value_enum, default_value_t = Precision::F64)]
+    /// f64, dd (double-double) or a number of bits: 128, 192, 256, 320, 384, 448, 512.
+    /// The correct digits of a run are what `--check-digits` measures (at the paper's data:
+    /// f64 13.6 against dd, dd 27.1 for T/T0 against a 128-bit run; tests/periods_digits.rs)
+    #[arg(long, default_value = "f64", value_parser = parse_precision)]
     pub precision: Precision,
+    /// Also integrate the same orbits in a wider precision (f64: dd; dd: 192 bits; b bits:
+    /// b + 64) and state the correct digits of this run measured against it
+    #[arg(long)]
+    pub check_digits: bool,
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
     /// Write the log-log plot of |T^nf_2i - T| against eps to FILE: SVG or PNG, by its
@@ -87,8 +124,8 @@ fn list<R: Working>(flag: &str, s: &str) -> Result<Vec<R>, String> {
 
 fn pair<R: Working>(flag: &str, s: &str) -> Result<[R; 2], String> {
     let v = list::<R>(flag, s)?;
-    match v[..] {
-        [a, b] => Ok([a, b]),
+    match &v[..] {
+        [a, b] => Ok([a.clone(), b.clone()]),
         _ => Err(format!(
             "--{flag} needs two numbers a,b; got {} ('{s}')",
             v.len()
@@ -141,13 +178,42 @@ fn config<R: Working>(a: &Args, orders: &[u32]) -> Result<Config<R>, String> {
 }
 
 /// Every digit the precision carries: fixed notation near 1, scientific otherwise.
-fn full<R: Working>(x: R) -> String {
+fn full<R: Working>(x: &R) -> String {
     let v = x.to_f64().abs();
     if (1e-3..1e3).contains(&v) {
         let mag = v.log10().floor() as i32;
-        to_fixed(x, (R::DIGITS as i32 - 1 - mag).max(0) as usize)
+        x.to_fixed((R::DIGITS as i32 - 1 - mag).max(0) as usize)
     } else {
-        to_sci(x, R::DIGITS)
+        x.to_sci()
+    }
+}
+
+/// `x` in JSON with every digit of its type ([`JsonFloat`]).
+fn jf<R: Working>(x: &R) -> JsonFloat {
+    if R::DIGITS <= 17 {
+        JsonFloat::F64(x.to_f64())
+    } else if x.is_finite() {
+        JsonFloat::Digits(Some(x.to_sci()))
+    } else {
+        JsonFloat::Digits(None)
+    }
+}
+
+/// The correct digits of a run, measured against a wider one (`--check-digits`).
+#[derive(Clone, Debug, Serialize)]
+pub struct DigitsCheck {
+    /// Significant digits of the worst entry (T/T0 or T^nf_2i/T0), rounded down to 0.1.
+    pub digits: f64,
+    /// The precision of the reference run (`dd`, `192`, ...).
+    pub reference: &'static str,
+}
+
+impl DigitsCheck {
+    fn sentence(&self) -> String {
+        format!(
+            "Correct digits: {:.1} significant digits of T/T0 and T^nf_2i/T0 (worst entry), measured against the same orbits integrated in precision {}",
+            self.digits, self.reference
+        )
     }
 }
 
@@ -194,6 +260,9 @@ struct Json {
     parameters: Parameters,
     convention: &'static str,
     rows: Vec<JsonRow>,
+    /// `--check-digits`: the correct digits measured against a wider run.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    correct_digits: Option<DigitsCheck>,
 }
 
 const CONVENTION: &str = "q = eps*q0, u = eps*p0 in eq. (HamToBeNormaled); T = period of the SO(2)-reduced motion (first return of the invariants w1..w4); T^nf_2i = 2*pi*m/|dH^nf_2i/dw1 + dH^nf_2i/dw2| at the same energy H-H(0) and momentum J = -w1+w2, m = 4(f1-f2)(f1+f2); r_2i = ln|d(eps')/d(eps)|/ln(eps'/eps) with eps' the next eps (log2 of the ratio when eps doubles), d = T^nf_2i - T";
@@ -201,6 +270,15 @@ const CONVENTION: &str = "q = eps*q0, u = eps*p0 in eq. (HamToBeNormaled); T = p
 /// The JSON document of `--format json`, typed (the report embeds it as it is): every
 /// floating value a JSON number with every digit of the precision (docs/json.md).
 pub fn json_doc<R: Working>(a: &Args, t: &Table<R>) -> impl Serialize {
+    json_doc_checked(a, t, None)
+}
+
+/// [`json_doc`] with the result of `--check-digits`.
+fn json_doc_checked<R: Working>(
+    a: &Args,
+    t: &Table<R>,
+    check: Option<&DigitsCheck>,
+) -> impl Serialize {
     let marks = at_floor(t);
     let items = |s: &str| s.split(',').map(|x| x.trim().to_string()).collect();
     let by_order = |f: &dyn Fn(usize) -> JsonFloat| {
@@ -213,7 +291,7 @@ pub fn json_doc<R: Working>(a: &Args, t: &Table<R>) -> impl Serialize {
         )
     };
     Json {
-        t0: JsonFloat::of(t.t0),
+        t0: jf(&t.t0),
         precision: R::NAME,
         parameters: Parameters {
             f1: a.f1.trim().to_string(),
@@ -228,9 +306,9 @@ pub fn json_doc<R: Working>(a: &Args, t: &Table<R>) -> impl Serialize {
             .iter()
             .enumerate()
             .map(|(j, r)| JsonRow {
-                eps: JsonFloat::of(r.eps),
-                t_over_t0: JsonFloat::of(r.t / t.t0),
-                tnf_over_t0: by_order(&|k| JsonFloat::of(r.tnf[k] / t.t0)),
+                eps: jf(&r.eps),
+                t_over_t0: jf(&(r.t.clone() / &t.t0)),
+                tnf_over_t0: by_order(&|k| jf(&(r.tnf[k].clone() / &t.t0))),
                 r: ByOrder(t.orders.iter().copied().zip(r.r.iter().copied()).collect()),
                 r_at_floor: ByOrder(
                     t.orders
@@ -239,21 +317,31 @@ pub fn json_doc<R: Working>(a: &Args, t: &Table<R>) -> impl Serialize {
                         .map(|(k, o)| (*o, marks[j][k]))
                         .collect(),
                 ),
-                energy: JsonFloat::of(r.energy),
-                momentum: JsonFloat::of(r.momentum),
+                energy: jf(&r.energy),
+                momentum: jf(&r.momentum),
             })
             .collect(),
+        correct_digits: check.cloned(),
     }
 }
 
 pub fn render<R: Working>(a: &Args, t: &Table<R>) -> Result<String, String> {
+    render_checked(a, t, None)
+}
+
+/// [`render`] with the result of `--check-digits`.
+fn render_checked<R: Working>(
+    a: &Args,
+    t: &Table<R>,
+    check: Option<&DigitsCheck>,
+) -> Result<String, String> {
     Ok(match a.format {
-        Format::Json => json_out(&json_doc(a, t))?,
+        Format::Json => json_out(&json_doc_checked(a, t, check))?,
         Format::Text => {
             let mut s = format!(
                 "Periods of the SO(2)-reduced motion of eq. (HamToBeNormaled) against the normal forms H^nf_2i of eq. (nfs)\n\
                  f1 = {}, f2 = {}, mu = {}, q0 = ({}), p0 = ({}), precision {}\nT0 = 2 pi/(f1 - f2) = {}\nConvention: {CONVENTION}\n\n",
-                a.f1, a.f2, a.mu, a.q0, a.p0, R::NAME, full(t.t0)
+                a.f1, a.f2, a.mu, a.q0, a.p0, R::NAME, full(&t.t0)
             );
             let w = R::DIGITS + 2;
             s.push_str(&format!("{:<12} {:<w$}", "eps", "T/T0"));
@@ -270,12 +358,12 @@ pub fn render<R: Working>(a: &Args, t: &Table<R>) -> Result<String, String> {
                 s.push_str(&format!(
                     "{:<12} {:<w$}",
                     format!("{:e}", r.eps.to_f64()),
-                    full(r.t / t.t0)
+                    full(&(r.t.clone() / &t.t0))
                 ));
                 for (k, v) in r.tnf.iter().enumerate() {
                     let star = if marks[j][k] { "*" } else { "" };
                     let rr = r.r[k].map(|x| format!("{x:.3}{star}")).unwrap_or_default();
-                    s.push_str(&format!(" {:<w$} {:>7}", full(*v / t.t0), rr));
+                    s.push_str(&format!(" {:<w$} {:>7}", full(&(v.clone() / &t.t0)), rr));
                 }
                 s.push('\n');
             }
@@ -283,9 +371,22 @@ pub fn render<R: Working>(a: &Args, t: &Table<R>) -> Result<String, String> {
                 s.push_str(&floor_note::<R>("*"));
                 s.push('\n');
             }
+            if let Some(c) = check {
+                s.push_str(&c.sentence());
+                s.push('\n');
+            }
             s
         }
-        Format::Latex => latex_document(&latex_body(a, t)),
+        Format::Latex => {
+            let mut body = latex_body(a, t);
+            if let Some(c) = check {
+                body.push_str(&format!(
+                    "\n\\noindent {}\n",
+                    crate::output::tex_text(&format!("{}.", c.sentence()))
+                ));
+            }
+            latex_document(&body)
+        }
     })
 }
 
@@ -310,12 +411,8 @@ pub fn latex_body<R: Working>(a: &Args, t: &Table<R>) -> String {
         vector(&a.q0),
         vector(&a.p0),
         R::NAME,
-        if R::NAME == "f64" {
-            "double precision"
-        } else {
-            "double-double precision"
-        },
-        full(t.t0)
+        precision_words::<R>(),
+        full(&t.t0)
     );
     let marks = at_floor(t);
     for (j, r) in t.rows.iter().enumerate() {
@@ -323,13 +420,16 @@ pub fn latex_body<R: Working>(a: &Args, t: &Table<R>) -> String {
             let star = if marks[j][k] { "$^*$" } else { "" };
             let rr = r.r[k].map(|x| format!("{x:.3}{star}")).unwrap_or_default();
             let (eps, tt) = if k == 0 {
-                (format!("{:e}", r.eps.to_f64()), full(r.t / t.t0))
+                (
+                    format!("{:e}", r.eps.to_f64()),
+                    full(&(r.t.clone() / &t.t0)),
+                )
             } else {
                 (String::new(), String::new())
             };
             s.push_str(&format!(
                 "{eps} & {tt} & {o} & {} & {rr}\\\\\n",
-                full(r.tnf[k] / t.t0)
+                full(&(r.tnf[k].clone() / &t.t0))
             ));
         }
         s.push_str("\\hline\n");
@@ -344,8 +444,18 @@ pub fn latex_body<R: Working>(a: &Args, t: &Table<R>) -> String {
     s
 }
 
+/// The precision in words, for the LaTeX sentence.
+fn precision_words<R: Working>() -> String {
+    match R::NAME {
+        "f64" => "double precision".into(),
+        "dd" => "double-double precision".into(),
+        b => format!("{b}-bit multiprecision"),
+    }
+}
+
 /// Differences |T^nf_2i - T|/T0 below this sit at the precision's floor: 2^10 unit roundoffs
-/// (the integrator's tolerance is 5e-14 in f64, 1e-29 in dd; T/T0 is near 1).
+/// (the integrator's tolerance is 5e-14 in f64, 1e-29 in dd, 2^-(b-10) in b bits; T/T0 is
+/// near 1).
 pub fn floor<R: Working>() -> f64 {
     1024.0 * R::UNIT_ROUNDOFF
 }
@@ -355,7 +465,7 @@ pub fn floor<R: Working>() -> f64 {
 pub fn at_floor<R: Working>(t: &Table<R>) -> Vec<Vec<bool>> {
     let d = |j: usize, k: usize| {
         let r = &t.rows[j];
-        ((r.tnf[k] - r.t) / t.t0).abs().to_f64()
+        ((r.tnf[k].clone() - &r.t) / &t.t0).abs().to_f64()
     };
     (0..t.rows.len())
         .map(|j| {
@@ -395,7 +505,12 @@ pub fn plot<R: Working>(t: &Table<R>) -> kamnf_plot::Figure {
             points: t
                 .rows
                 .iter()
-                .map(|r| (r.eps.to_f64(), ((r.tnf[k] - r.t) / t.t0).abs().to_f64()))
+                .map(|r| {
+                    (
+                        r.eps.to_f64(),
+                        ((r.tnf[k].clone() - &r.t) / &t.t0).abs().to_f64(),
+                    )
+                })
                 .collect(),
         })
         .collect();
@@ -408,18 +523,43 @@ pub fn plot<R: Working>(t: &Table<R>) -> kamnf_plot::Figure {
     )
 }
 
-fn run_in<R: Working>(a: &Args, orders: &[u32], h: &[MPoly<Param>]) -> Result<String, String> {
+/// The table in precision `R`.
+fn table_in<R: Working>(
+    a: &Args,
+    orders: &[u32],
+    h: &[MPoly<Param>],
+    what: &str,
+) -> Result<Table<R>, String> {
     let cfg = config::<R>(a, orders)?;
-    kamnf_periodcheck::hamiltonian::Model::new(cfg.f1, cfg.f2, cfg.mu)?;
-    let nf = NfNumeric::from_symbolic(h, cfg.f1, cfg.f2, cfg.mu)?;
-    let bar = Progress::spinner("kamnf periods");
-    let t = compute(&cfg, &nf, |j, n| bar.step("kamnf periods: eps", j, n));
+    kamnf_periodcheck::hamiltonian::Model::new(cfg.f1.clone(), cfg.f2.clone(), cfg.mu.clone())?;
+    let nf = NfNumeric::from_symbolic(h, cfg.f1.clone(), cfg.f2.clone(), cfg.mu.clone())?;
+    let bar = Progress::spinner(what);
+    let t = compute(&cfg, &nf, |j, n| bar.step(&format!("{what}: eps"), j, n));
     drop(bar);
-    let t = t?;
+    Ok(t?)
+}
+
+/// The run in precision `R`; with `--check-digits` also in the wider `S`, against which the
+/// correct digits of the run are measured.
+fn run_in<R: Working, S: Working>(
+    a: &Args,
+    orders: &[u32],
+    h: &[MPoly<Param>],
+) -> Result<String, String> {
+    let t = table_in::<R>(a, orders, h, "kamnf periods")?;
+    let check = if a.check_digits {
+        let wide = table_in::<S>(a, orders, h, "kamnf periods: reference run")?;
+        Some(DigitsCheck {
+            digits: correct_digits(&t, &wide),
+            reference: S::NAME,
+        })
+    } else {
+        None
+    };
     if let Some(path) = &a.plot {
         save_figure(&plot(&t), path)?;
     }
-    render(a, &t)
+    render_checked(a, &t, check.as_ref())
 }
 
 pub fn run(a: &Args) -> Result<Outcome, String> {
@@ -429,9 +569,18 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     let orders = parse_orders(&a.orders)?;
     let n = (orders.iter().max().copied().unwrap_or(4) / 2).max(2);
     let nf = super::normal_form::symbolic_with_progress(n, "kamnf periods: normal form")?;
+    let h = &nf.h;
     let text = match a.precision {
-        Precision::F64 => run_in::<f64>(a, &orders, &nf.h)?,
-        Precision::Dd => run_in::<DD>(a, &orders, &nf.h)?,
+        Precision::F64 => run_in::<f64, DD>(a, &orders, h)?,
+        Precision::Dd => run_in::<DD, Mp<192>>(a, &orders, h)?,
+        Precision::Bits(128) => run_in::<Mp<128>, Mp<192>>(a, &orders, h)?,
+        Precision::Bits(192) => run_in::<Mp<192>, Mp<256>>(a, &orders, h)?,
+        Precision::Bits(256) => run_in::<Mp<256>, Mp<320>>(a, &orders, h)?,
+        Precision::Bits(320) => run_in::<Mp<320>, Mp<384>>(a, &orders, h)?,
+        Precision::Bits(384) => run_in::<Mp<384>, Mp<448>>(a, &orders, h)?,
+        Precision::Bits(448) => run_in::<Mp<448>, Mp<512>>(a, &orders, h)?,
+        Precision::Bits(512) => run_in::<Mp<512>, Mp<576>>(a, &orders, h)?,
+        Precision::Bits(b) => return Err(format!("--precision: {b} bits is not offered")),
     };
     Ok(Outcome { text, ok: true })
 }

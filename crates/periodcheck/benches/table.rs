@@ -10,9 +10,9 @@ use kamnf_poly::{MPoly, Param};
 
 fn table<R: Working>(h: &[MPoly<Param>]) -> R {
     let cfg = Config::<R>::paper();
-    let nf = NfNumeric::from_symbolic(h, cfg.f1, cfg.f2, cfg.mu).unwrap();
+    let nf = NfNumeric::from_symbolic(h, cfg.f1.clone(), cfg.f2.clone(), cfg.mu.clone()).unwrap();
     let t = compute(&cfg, &nf, |_, _| {}).unwrap();
-    t.rows[0].t
+    t.rows[0].t.clone()
 }
 
 fn bench(c: &mut Criterion) {

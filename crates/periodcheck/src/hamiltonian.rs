@@ -16,7 +16,7 @@ use crate::working::Working;
 pub type State<R> = [R; 4];
 
 /// The parameters of eq. (HamToBeNormaled) and derived constants.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct Model<R> {
     pub f1: R,
     pub f2: R,
@@ -42,14 +42,14 @@ impl<R: Working> Model<R> {
         if !mu.is_finite() {
             return Err(crate::Error::Domain("mu is not a finite number".into()));
         }
-        let sum = f1 + f2;
+        let sum = f1.clone() + &f2;
         Ok(Model {
+            diff: f1.clone() - &f2,
+            k: f1.clone() * &f2 / &sum,
             f1,
             f2,
             mu,
             sum,
-            diff: f1 - f2,
-            k: f1 * f2 / sum,
         })
     }
 
@@ -57,94 +57,104 @@ impl<R: Working> Model<R> {
     /// (Q, P) the symplectic form is m (dQ1^dP1 + dQ2^dP2), so the true flow is the
     /// canonical flow of H/m and true frequencies are canonical ones divided by m.
     pub fn multiplier(&self) -> R {
-        R::from_f64(4.0) * self.diff * self.sum
+        R::from_f64(4.0) * &self.diff * &self.sum
     }
 
     /// omega_j = m f_j, the frequencies of H2 in the paper's (canonical-bracket) convention.
     pub fn omegas(&self) -> (R, R) {
         let m = self.multiplier();
-        (m * self.f1, m * self.f2)
+        (m.clone() * &self.f1, m * &self.f2)
     }
 
     /// The period T0 = 2 pi / (f1 - f2) of the linearised reduced motion.
     pub fn t0(&self) -> R {
-        R::from_f64(2.0) * R::pi() / self.diff
+        R::from_f64(2.0) * R::pi() / &self.diff
     }
 
     /// The vector field; `None` where |q| >= 1 (the Hamiltonian is not defined there).
     #[inline]
     pub fn rhs(&self, x: &State<R>) -> Option<State<R>> {
-        let [q1, q2, u1, u2] = *x;
-        let rho = q1 * q1 + q2 * q2;
+        let [q1, q2, u1, u2] = x;
+        let rho = q1.clone() * q1 + q2.clone() * q2;
         let one = R::one();
         if !(rho < one) {
             return None;
         }
-        let s = (one - rho).sqrt();
-        let ps = one + s;
+        let s = (one.clone() - &rho).sqrt();
+        let ps = one.clone() + &s;
         let f = one / ps;
         // f'(rho) = 1/(2 s (1+s)^2)
-        let fp = f * f / (R::from_f64(2.0) * s);
-        let a = u1 + f * q2;
-        let b = u2 - f * q1;
-        let c = q1 * u1 + q2 * u2;
-        let d = R::from_f64(2.0) * fp * (a * q2 - b * q1);
+        let fp = f.clone() * &f / (R::from_f64(2.0) * &s);
+        let a = u1.clone() + f.clone() * q2;
+        let b = u2.clone() - f.clone() * q1;
+        let c = q1.clone() * u1 + q2.clone() * u2;
+        let d = R::from_f64(2.0) * fp * (a.clone() * q2 - b.clone() * q1);
         // mu q (1 - 1/s) = -mu q rho / (s (1+s)), without cancellation
-        let m = self.mu * rho * f / s;
-        let hq1 = self.sum * (q1 * d - b * f - c * u1) - self.k * q1 - m * q1;
-        let hq2 = self.sum * (q2 * d + a * f - c * u2) - self.k * q2 - m * q2;
-        Some([self.sum * (a - c * q1), self.sum * (b - c * q2), -hq1, -hq2])
+        let m = self.mu.clone() * rho * &f / s;
+        let hq1 = self.sum.clone() * (q1.clone() * &d - b.clone() * &f - c.clone() * u1)
+            - self.k.clone() * q1
+            - m.clone() * q1;
+        let hq2 = self.sum.clone() * (q2.clone() * &d + a.clone() * &f - c.clone() * u2)
+            - self.k.clone() * q2
+            - m * q2;
+        Some([
+            self.sum.clone() * (a - c.clone() * q1),
+            self.sum.clone() * (b - c * q2),
+            -hq1,
+            -hq2,
+        ])
     }
 
     /// H - H(0) (= H - mu), every term computed without cancellation:
     /// sqrt(1-rho) - 1 + rho/2 = -rho^2 / (2 (1+s)^2).
     pub fn energy(&self, x: &State<R>) -> Option<R> {
-        let [q1, q2, u1, u2] = *x;
-        let rho = q1 * q1 + q2 * q2;
+        let [q1, q2, u1, u2] = x;
+        let rho = q1.clone() * q1 + q2.clone() * q2;
         let one = R::one();
         if !(rho < one) {
             return None;
         }
-        let s = (one - rho).sqrt();
-        let f = one / (one + s);
-        let a = u1 + f * q2;
-        let b = u2 - f * q1;
-        let c = q1 * u1 + q2 * u2;
+        let s = (one.clone() - &rho).sqrt();
+        let f = one / (R::one() + s);
+        let a = u1.clone() + f.clone() * q2;
+        let b = u2.clone() - f.clone() * q1;
+        let c = q1.clone() * u1 + q2.clone() * u2;
         let half = R::from_f64(0.5);
         Some(
-            half * self.sum * (a * a - c * c + b * b)
-                - half * self.k * rho
-                - half * self.mu * rho * rho * f * f,
+            half.clone() * &self.sum * (a.clone() * &a - c.clone() * &c + b.clone() * &b)
+                - half.clone() * &self.k * &rho
+                - half * &self.mu * &rho * &rho * &f * &f,
         )
     }
 
     /// (Q1, P1, Q2, P2) with (q1, q2, u1, u2) = Q1 e1 + P1 e2 + Q2 e3 + P2 e4
     /// (step 2 of the proof of Theorem Th:KAMUWV).
     pub fn to_qp(&self, x: &State<R>) -> [R; 4] {
-        let [q1, q2, u1, u2] = *x;
+        let [q1, q2, u1, u2] = x;
         let half = R::from_f64(0.5);
-        let a = q1 / (R::from_f64(2.0) * self.sum);
-        let b = q2 / (R::from_f64(2.0) * self.sum);
-        let c = u2 / self.diff;
-        let d = u1 / self.diff;
+        let two_sum = R::from_f64(2.0) * &self.sum;
+        let a = q1.clone() / &two_sum;
+        let b = q2.clone() / &two_sum;
+        let c = u2.clone() / &self.diff;
+        let d = u1.clone() / &self.diff;
         [
-            half * (a - c),
-            half * (b + d),
-            half * (b - d),
-            half * (a + c),
+            half.clone() * (a.clone() - &c),
+            half.clone() * (b.clone() + &d),
+            half.clone() * (b - &d),
+            half * (a + &c),
         ]
     }
 
     /// (q1, q2, u1, u2) from (Q1, P1, Q2, P2).
     pub fn from_qp(&self, y: &[R; 4]) -> State<R> {
-        let [qq1, pp1, qq2, pp2] = *y;
-        let f2 = R::from_f64(2.0) * self.sum;
-        let g = self.diff;
+        let [qq1, pp1, qq2, pp2] = y;
+        let f2 = R::from_f64(2.0) * &self.sum;
+        let g = &self.diff;
         [
-            f2 * (qq1 + pp2),
-            f2 * (pp1 + qq2),
-            g * (pp1 - qq2),
-            g * (pp2 - qq1),
+            f2.clone() * (qq1.clone() + pp2),
+            f2 * (pp1.clone() + qq2),
+            g.clone() * (pp1.clone() - qq2),
+            g.clone() * (pp2.clone() - qq1),
         ]
     }
 
@@ -152,13 +162,11 @@ impl<R: Working> Model<R> {
     pub fn invariants(&self, x: &State<R>) -> [R; 4] {
         let [a, b, c, d] = self.to_qp(x);
         let half = R::from_f64(0.5);
-        let r = R::from_f64(std::f64::consts::FRAC_1_SQRT_2);
-        // (1/sqrt2) to working precision
-        let r = r + (R::from_f64(0.5) - r * r) * r;
+        let r = frac_1_sqrt_2::<R>();
         [
-            half * (a * a + b * b),
-            half * (c * c + d * d),
-            r * (a * c - b * d),
+            half.clone() * (a.clone() * &a + b.clone() * &b),
+            half * (c.clone() * &c + d.clone() * &d),
+            r.clone() * (a.clone() * &c - b.clone() * &d),
             r * (a * d + c * b),
         ]
     }
@@ -166,15 +174,29 @@ impl<R: Working> Model<R> {
     /// The SO(2) momentum J = -w1 + w2 of eq. (linearmom), computed as
     /// (q1 u2 - q2 u1) / m, which is the same quadratic form without cancellation.
     pub fn momentum(&self, x: &State<R>) -> R {
-        let [q1, q2, u1, u2] = *x;
-        (q1 * u2 - q2 * u1) / self.multiplier()
+        let [q1, q2, u1, u2] = x;
+        (q1.clone() * u2 - q2.clone() * u1) / self.multiplier()
+    }
+}
+
+/// 1/sqrt(2) to working precision: the f64 value and Newton steps for `r^2 = 1/2`
+/// (one step doubles the digits: one for double-double, as before, more for multiprecision).
+pub fn frac_1_sqrt_2<R: Working>() -> R {
+    let mut r = R::from_f64(std::f64::consts::FRAC_1_SQRT_2);
+    let mut digits = 53.0f64;
+    loop {
+        r = r.clone() + (R::from_f64(0.5) - r.clone() * &r) * &r;
+        digits *= 2.0;
+        if 2f64.powf(-digits) <= R::UNIT_ROUNDOFF {
+            return r;
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kamnf_poly::{Real, DD};
+    use kamnf_poly::DD;
 
     fn paper<R: Working>() -> Model<R> {
         let f1 = R::from_f64(5.0).sqrt() / R::from_f64(2.0);

@@ -8,7 +8,7 @@ use kamnf_poly::parse::{parse, Target};
 use kamnf_poly::Rat;
 
 /// A value in the working precision, as the expression reader's target.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 struct Value<R>(R);
 
 impl<R: Working> Target for Value<R> {
@@ -39,25 +39,25 @@ impl<R: Working> Target for Value<R> {
         Ok(Value(arg.0.sqrt()))
     }
     fn add(&self, o: &Self) -> Self {
-        Value(self.0 + o.0)
+        Value(self.0.clone() + &o.0)
     }
     fn sub(&self, o: &Self) -> Self {
-        Value(self.0 - o.0)
+        Value(self.0.clone() - &o.0)
     }
     fn mul(&self, o: &Self) -> Self {
-        Value(self.0 * o.0)
+        Value(self.0.clone() * &o.0)
     }
     fn div(&self, o: &Self) -> Result<Self, Error> {
         if o.0 == R::zero() {
             return Err(Error::DivisionByZero);
         }
-        Ok(Value(self.0 / o.0))
+        Ok(Value(self.0.clone() / &o.0))
     }
     fn pow(&self, e: u32) -> Self {
         Value(self.0.powi(e))
     }
     fn neg(&self) -> Self {
-        Value(-self.0)
+        Value(-self.0.clone())
     }
 }
 
@@ -78,7 +78,7 @@ pub fn eval<R: Working>(s: &str) -> Result<R, Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kamnf_poly::{Real, DD};
+    use kamnf_poly::DD;
 
     #[test]
     fn evaluates_expressions() {

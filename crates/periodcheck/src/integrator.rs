@@ -97,9 +97,9 @@ impl<R: Working> Gbs<R> {
         F: Fn(&[R; N]) -> Option<[R; N]>,
     {
         let (d, err) = self.increment(f, x, fx, h)?;
-        let mut y = *x;
+        let mut y = x.clone();
         for i in 0..N {
-            y[i] += d[i];
+            y[i] += &d[i];
         }
         Some((y, err))
     }
@@ -124,22 +124,19 @@ impl<R: Working> Gbs<R> {
         let two = R::from_f64(2.0);
         for j in 0..k {
             let nj = self.n[j];
-            let hs = h / R::from_i64(nj as i64);
-            let h2 = two * hs;
-            let mut d0 = [R::zero(); N];
-            let mut d1 = [R::zero(); N];
-            for i in 0..N {
-                d1[i] = hs * fx[i];
-            }
+            let hs = h.clone() / R::from_i64(nj as i64);
+            let h2 = two.clone() * &hs;
+            let mut d0: [R; N] = std::array::from_fn(|_| R::zero());
+            let mut d1: [R; N] = std::array::from_fn(|i| hs.clone() * &fx[i]);
             for _ in 1..nj {
-                let mut z = *x;
+                let mut z = x.clone();
                 for i in 0..N {
-                    z[i] += d1[i];
+                    z[i] += &d1[i];
                 }
                 let fz = f(&z)?;
                 let mut d2 = d0;
                 for i in 0..N {
-                    d2[i] += h2 * fz[i];
+                    d2[i] += h2.clone() * &fz[i];
                 }
                 d0 = d1;
                 d1 = d2;
@@ -148,22 +145,16 @@ impl<R: Working> Gbs<R> {
             rows.clear();
             rows.push(d1);
             for l in 1..=j {
-                let c = self.coef[j][l - 1];
-                let a = rows[l - 1];
-                let b = prev[l - 1];
-                let mut t = a;
-                for i in 0..N {
-                    t[i] += (a[i] - b[i]) * c;
-                }
+                let c = &self.coef[j][l - 1];
+                let a = &rows[l - 1];
+                let b = &prev[l - 1];
+                let t: [R; N] = std::array::from_fn(|i| a[i].clone() + (a[i].clone() - &b[i]) * c);
                 rows.push(t);
             }
             std::mem::swap(&mut prev, &mut rows);
         }
-        let best = prev[k - 1];
-        let mut err = [R::zero(); N];
-        for i in 0..N {
-            err[i] = best[i] - prev[k - 2][i];
-        }
+        let err: [R; N] = std::array::from_fn(|i| prev[k - 1][i].clone() - &prev[k - 2][i]);
+        let best = prev.swap_remove(k - 1);
         Some((best, err))
     }
 }
@@ -236,13 +227,13 @@ impl<R: Working> Solver<R> {
         let evals = self.gbs.evals_per_step();
         let (mut acc, mut rej, mut nfe) = (0usize, 0usize, 0usize);
         let mut t = R::zero();
-        let mut x = *x0;
+        let mut x = x0.clone();
         let mut fx = f(&x).ok_or(IntegError::Domain(0.0))?;
         nfe += 1;
         let mut g = event.value(&x);
-        let mut h = h0.min(self.h_max);
+        let mut h = h0.min(self.h_max.clone());
         let mut streak = 0usize;
-        let mut comp = [R::zero(); N];
+        let mut comp: [R; N] = std::array::from_fn(|_| R::zero());
         let dir_r = R::from_f64(dir);
         let result = loop {
             if acc + rej > self.max_steps {
@@ -254,14 +245,14 @@ impl<R: Working> Solver<R> {
             if h.to_f64().abs() < 16.0 * R::UNIT_ROUNDOFF * (1.0 + t.to_f64().abs()) {
                 break Err(IntegError::StepTooSmall(t.to_f64()));
             }
-            let trial = self.gbs.increment(f, &x, &fx, h).map(|(d, e)| {
+            let trial = self.gbs.increment(f, &x, &fx, h.clone()).map(|(d, e)| {
                 // compensated (Kahan) summation of the increments into the state
-                let mut xn = x;
-                let mut cn = comp;
+                let mut xn = x.clone();
+                let mut cn = comp.clone();
                 for i in 0..N {
-                    let y = d[i] - comp[i];
-                    xn[i] = x[i] + y;
-                    cn[i] = (xn[i] - x[i]) - y;
+                    let y = d[i].clone() - &comp[i];
+                    xn[i] = x[i].clone() + &y;
+                    cn[i] = (xn[i].clone() - &x[i]) - y;
                 }
                 (xn, e, cn)
             });
@@ -296,62 +287,66 @@ impl<R: Working> Solver<R> {
                 continue;
             }
             let Some(fxn) = f(&xn) else {
-                break Err(IntegError::Domain((t + h).to_f64()));
+                break Err(IntegError::Domain((t + &h).to_f64()));
             };
             nfe += 1;
             acc += 1;
             streak = 0;
             let gn = event.value(&xn);
-            if acc > 1 && g * dir_r <= R::zero() && gn * dir_r > R::zero() {
+            if acc > 1 && g.clone() * &dir_r <= R::zero() && gn.clone() * &dir_r > R::zero() {
                 // locate the zero in (0, h] by safeguarded Newton on the step size
-                let (mut lo, mut hi) = (R::zero(), h);
-                let mut tau = h * g / (g - gn);
+                let (mut lo, mut hi) = (R::zero(), h.clone());
+                let mut tau = h.clone() * &g / (g.clone() - &gn);
                 let mut best: Option<([R; N], R)> = None;
                 for _ in 0..60 {
-                    let Some((xt, _)) = self.gbs.step(f, &x, &fx, tau) else {
+                    let Some((xt, _)) = self.gbs.step(f, &x, &fx, tau.clone()) else {
                         break;
                     };
                     let Some(ft) = f(&xt) else { break };
                     nfe += evals;
                     let gt = event.value(&xt);
                     let rate = event.rate(&xt, &ft);
-                    best = Some((xt, tau));
+                    best = Some((xt, tau.clone()));
                     if gt == R::zero() {
                         break;
                     }
-                    if gt * dir_r < R::zero() {
-                        lo = tau;
+                    if gt.clone() * &dir_r < R::zero() {
+                        lo = tau.clone();
                     } else {
-                        hi = tau;
+                        hi = tau.clone();
                     }
-                    let mut next = tau - gt / rate;
-                    if !(next > lo && next < hi && next.is_finite()) {
-                        next = R::from_f64(0.5) * (lo + hi);
-                    }
-                    let d = (next - tau).abs().to_f64();
+                    // Newton's iterate if it stays inside the bracket, else bisection (a zero
+                    // rate, which f64 turns into an infinite step, bisects)
+                    let newton = (rate != R::zero()).then(|| tau.clone() - gt / rate);
+                    let next = match newton {
+                        Some(n) if n > lo && n < hi && n.is_finite() => n,
+                        _ => R::from_f64(0.5) * (lo.clone() + &hi),
+                    };
+                    let d = (next.clone() - &tau).abs().to_f64();
                     tau = next;
-                    if d <= 4.0 * R::UNIT_ROUNDOFF * (t + tau).to_f64().abs() {
-                        if let Some((xt, _)) = self.gbs.step(f, &x, &fx, tau) {
+                    if d <= 4.0 * R::UNIT_ROUNDOFF * (t.clone() + &tau).to_f64().abs() {
+                        if let Some((xt, _)) = self.gbs.step(f, &x, &fx, tau.clone()) {
                             nfe += evals;
-                            best = Some((xt, tau));
+                            best = Some((xt, tau.clone()));
                         }
                         break;
                     }
                 }
                 if let Some((xt, tau)) = best {
-                    if accept(t + tau, &xt) {
-                        break Ok(Hit { t: t + tau, x: xt });
+                    let at = t.clone() + &tau;
+                    if accept(at.clone(), &xt) {
+                        break Ok(Hit { t: at, x: xt });
                     }
                 }
             }
-            t += h;
+            t += &h;
             x = xn;
             comp = cn;
             fx = fxn;
             g = gn;
-            h = (h * R::from_f64(fac)).min(self.h_max);
-            if t + h > t_max {
-                h = (t_max - t).max(h * R::from_f64(0.01));
+            h = (h * R::from_f64(fac)).min(self.h_max.clone());
+            if t.clone() + &h > t_max {
+                h = (t_max.clone() - &t).max(h * R::from_f64(0.01));
             }
         };
         self.stats.set((acc, rej, nfe));
@@ -362,20 +357,20 @@ impl<R: Working> Solver<R> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kamnf_poly::{Real, DD};
+    use kamnf_poly::DD;
 
     /// Harmonic oscillator x'' = -x.
     fn osc<R: Working>(x: &[R; 2]) -> Option<[R; 2]> {
-        Some([x[1], -x[0]])
+        Some([x[1].clone(), -x[0].clone()])
     }
 
     struct Crossing;
     impl<R: Working> Event<R, 2> for Crossing {
         fn value(&self, x: &[R; 2]) -> R {
-            x[1]
+            x[1].clone()
         }
         fn rate(&self, _x: &[R; 2], fx: &[R; 2]) -> R {
-            fx[1]
+            fx[1].clone()
         }
     }
 
@@ -403,6 +398,7 @@ mod tests {
         // start at (1, 0): y goes negative first, returns upward through 0 at t = 2 pi
         for_precision::<f64>(1e-13);
         for_precision::<DD>(1e-26);
+        for_precision::<crate::Mp<192>>(1e-51);
     }
 
     fn for_precision<R: Working>(tol: f64) {
@@ -421,12 +417,12 @@ mod tests {
             .unwrap();
         let two_pi = R::from_f64(2.0) * R::pi();
         assert!(
-            (hit.t - two_pi).abs().to_f64() < tol * 10.0,
+            (hit.t.clone() - &two_pi).abs().to_f64() < tol * 10.0,
             "{}: {:?}",
             R::NAME,
-            (hit.t - two_pi).to_f64()
+            (hit.t.clone() - &two_pi).to_f64()
         );
-        let e = hit.x[0] * hit.x[0] + hit.x[1] * hit.x[1] - R::one();
+        let e = hit.x[0].clone() * &hit.x[0] + hit.x[1].clone() * &hit.x[1] - R::one();
         assert!(
             e.abs().to_f64() < tol,
             "{}: energy drift {:e}",

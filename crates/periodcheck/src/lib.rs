@@ -26,9 +26,11 @@ pub mod error;
 pub mod hamiltonian;
 pub mod input;
 pub mod integrator;
+pub mod mp;
 
 pub use error::Error;
 pub use kamnf_poly::{Real, DD};
+pub use mp::Mp;
 pub use working::Working;
 pub mod nf_period;
 pub mod paper;

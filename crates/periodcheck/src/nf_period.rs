@@ -55,9 +55,9 @@ fn eval_rat_poly<R: Working>(
 pub fn eval_param<R: Working>(c: &Param, f1: R, f2: R, mu: R) -> Result<R, Error> {
     let at = |n: &str| -> Result<R, Error> {
         match n {
-            "f1" => Ok(f1),
-            "f2" => Ok(f2),
-            "mu" => Ok(mu),
+            "f1" => Ok(f1.clone()),
+            "f2" => Ok(f2.clone()),
+            "mu" => Ok(mu.clone()),
             _ => Err(Error::NormalForm(format!(
                 "unexpected parameter '{n}' in the normal form"
             ))),
@@ -94,7 +94,11 @@ impl<R: Working> NfNumeric<R> {
                                 "the normal form must be a polynomial in (w1, w2)".to_string(),
                             ));
                         }
-                        Ok((e[0], e[1], eval_param(c, f1, f2, mu)?))
+                        Ok((
+                            e[0],
+                            e[1],
+                            eval_param(c, f1.clone(), f2.clone(), mu.clone())?,
+                        ))
                     })
                     .collect::<Result<Vec<_>, Error>>()
             })
@@ -116,19 +120,20 @@ impl<R: Working> NfNumeric<R> {
         let pw = |x: R| {
             let mut v = vec![R::one(); deg as usize + 1];
             for i in 1..v.len() {
-                v[i] = v[i - 1] * x;
+                v[i] = v[i - 1].clone() * &x;
             }
             v
         };
         let (p1, p2) = (pw(w1), pw(w2));
         for part in self.parts.iter().take(kmax + 1) {
-            for &(a, b, c) in part {
-                h += c * p1[a as usize] * p2[b as usize];
+            for (a, b, c) in part {
+                let (a, b) = (*a as usize, *b as usize);
+                h += c.clone() * &p1[a] * &p2[b];
                 if a > 0 {
-                    nu += c * R::from_i64(a as i64) * p1[a as usize - 1] * p2[b as usize];
+                    nu += c.clone() * R::from_i64(a as i64) * &p1[a - 1] * &p2[b];
                 }
                 if b > 0 {
-                    nu += c * R::from_i64(b as i64) * p1[a as usize] * p2[b as usize - 1];
+                    nu += c.clone() * R::from_i64(b as i64) * &p1[a] * &p2[b - 1];
                 }
             }
         }
@@ -138,23 +143,23 @@ impl<R: Working> NfNumeric<R> {
     /// (w1, w2) on H^nf_{2i} = E, -w1 + w2 = J (Newton in working precision).
     pub fn solve(&self, m: &Model<R>, order: u32, e: R, j: R) -> Result<(R, R), Error> {
         let (o1, o2) = m.omegas();
-        let mut w1 = (e + o2 * j) / (o1 - o2);
+        let mut w1 = (e.clone() + o2.clone() * &j) / (o1.clone() - &o2);
         let mut last = None;
         for _ in 0..200 {
-            let (h, nu) = self.value_and_nu(order, w1, w1 + j);
+            let (h, nu) = self.value_and_nu(order, w1.clone(), w1.clone() + &j);
             if nu == R::zero() || !nu.is_finite() {
                 break;
             }
-            let d = (h - e) / nu;
-            w1 -= d;
+            let d = (h - &e) / &nu;
+            w1 -= &d;
             // H^nf is evaluated with an error of a few units of roundoff times
             // (|omega1| + |omega2|)(|w1| + |w2|); that over |nu| is the attainable accuracy
             let cond = ((o1.abs() + o2.abs()) / nu.abs()).to_f64();
-            let size = (w1.abs() + (w1 + j).abs()).to_f64();
+            let size = (w1.abs() + (w1.clone() + &j).abs()).to_f64();
             let small = d.abs().to_f64() <= 16.0 * R::UNIT_ROUNDOFF * size * cond;
             if small {
                 if last == Some(true) {
-                    return Ok((w1, w1 + j));
+                    return Ok((w1.clone(), w1 + j));
                 }
                 last = Some(true);
             } else {

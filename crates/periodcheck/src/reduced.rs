@@ -38,9 +38,12 @@ pub fn initial_state<R: Working>(
     q0: [R; 2],
     p0: [R; 2],
 ) -> State<R> {
+    let [q1, q2] = q0;
+    let [p1, p2] = p0;
+    let e = |v: R| eps.clone() * v;
     match coords {
-        Coords::Qu => [eps * q0[0], eps * q0[1], eps * p0[0], eps * p0[1]],
-        Coords::Qp => m.from_qp(&[eps * q0[0], eps * p0[0], eps * q0[1], eps * p0[1]]),
+        Coords::Qu => [e(q1), e(q2), e(p1), e(p2)],
+        Coords::Qp => m.from_qp(&[e(q1), e(p1), e(q2), e(p2)]),
     }
 }
 
@@ -55,30 +58,29 @@ pub struct Section<R> {
 impl<R: Working> Section<R> {
     pub fn through(model: &Model<R>, x0: &State<R>) -> Section<R> {
         let w = model.invariants(x0);
-        let n = w[2] * w[2] + w[3] * w[3];
-        let r = R::from_f64(std::f64::consts::FRAC_1_SQRT_2);
-        let r = r + (R::from_f64(0.5) - r * r) * r;
+        let n = w[2].clone() * &w[2] + w[3].clone() * &w[3];
         Section {
-            model: *model,
-            a0: w[2] / n,
-            b0: w[3] / n,
-            r,
+            model: model.clone(),
+            a0: w[2].clone() / &n,
+            b0: w[3].clone() / n,
+            r: crate::hamiltonian::frac_1_sqrt_2(),
         }
     }
 }
 
 impl<R: Working> Event<R, 4> for Section<R> {
     fn value(&self, x: &State<R>) -> R {
-        let w = self.model.invariants(x);
-        self.a0 * w[3] - self.b0 * w[2]
+        let [_, _, w3, w4] = self.model.invariants(x);
+        self.a0.clone() * w4 - self.b0.clone() * w3
     }
     fn rate(&self, x: &State<R>, fx: &State<R>) -> R {
         // (Q, P) is linear in x, so its rate is the same map applied to f(x)
         let [a, b, c, d] = self.model.to_qp(x);
         let [da, db, dc, dd] = self.model.to_qp(fx);
-        let w3 = self.r * (da * c + a * dc - db * d - b * dd);
-        let w4 = self.r * (da * d + a * dd + dc * b + c * db);
-        self.a0 * w4 - self.b0 * w3
+        let w3 = self.r.clone()
+            * (da.clone() * &c + a.clone() * &dc - db.clone() * &d - b.clone() * &dd);
+        let w4 = self.r.clone() * (da * d + a * dd + dc * b + c * db);
+        self.a0.clone() * w4 - self.b0.clone() * w3
     }
 }
 
@@ -104,7 +106,7 @@ pub fn reduced_period_with<R: Working>(
     stages: usize,
     rtol: f64,
 ) -> Result<Period<R>, Error> {
-    let rho = x0[0] * x0[0] + x0[1] * x0[1];
+    let rho = x0[0].clone() * &x0[0] + x0[1].clone() * &x0[1];
     if !(rho < R::one()) {
         return Err(Error::Domain(format!(
             "the initial point has |q| = {:.6} >= 1, outside the domain of eq. (HamToBeNormaled)",
@@ -117,8 +119,8 @@ pub fn reduced_period_with<R: Working>(
         ));
     }
     let w0 = m.invariants(x0);
-    let size = w0[0] + w0[1];
-    let rad2 = w0[2] * w0[2] + w0[3] * w0[3];
+    let size = w0[0].clone() + &w0[1];
+    let rad2 = w0[2].clone() * &w0[2] + w0[3].clone() * &w0[3];
     if !(rad2.to_f64() > 1e-12 * size.to_f64() * size.to_f64()) {
         return Err(Error::Domain("the initial point is (nearly) on a relative equilibrium w1 = 0 or w2 = 0 (w3 = w4 = 0): its reduced period is not defined".into()));
     }
@@ -129,15 +131,15 @@ pub fn reduced_period_with<R: Working>(
     })?;
     let rate = sec.rate(x0, &fx0);
     let dir = if rate > R::zero() { 1.0 } else { -1.0 };
-    let fast = R::from_f64(2.0) * R::pi() / m.f1;
+    let fast = R::from_f64(2.0) * R::pi() / &m.f1;
     let t0 = m.t0();
-    let mut solver = Solver::for_precision(fast * R::from_f64(0.5));
+    let mut solver = Solver::for_precision(fast.clone() * R::from_f64(0.5));
     solver.gbs = crate::integrator::Gbs::new(stages);
     solver.rtol = rtol;
     let scale = w0.iter().fold(0.0f64, |s, v| s.max(v.to_f64().abs()));
     let accept = |_t: R, x: &State<R>| {
         let w = m.invariants(x);
-        (0..4).all(|i| (w[i] - w0[i]).to_f64().abs() <= 1e-6 * scale)
+        (0..4).all(|i| (w[i].clone() - &w0[i]).to_f64().abs() <= 1e-6 * scale)
     };
     let hit = solver
         .until_event(&f, x0, fast * R::from_f64(0.02), t0 * R::from_f64(50.0), &sec, dir, accept)
@@ -154,7 +156,7 @@ pub fn reduced_period_with<R: Working>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kamnf_poly::{Real, DD};
+    use kamnf_poly::DD;
 
     fn paper<R: Working>() -> Model<R> {
         Model::new(
@@ -220,7 +222,7 @@ mod tests {
         // the reduced state has returned
         let (w0, w1) = (m.invariants(&x), m.invariants(&hit.x));
         for i in 0..4 {
-            assert!((w1[i] - w0[i]).abs().to_f64() < 1e-25 * w0[0].to_f64());
+            assert!(Working::abs(&(w1[i] - w0[i])).to_f64() < 1e-25 * w0[0].to_f64());
         }
     }
 

@@ -83,7 +83,7 @@ pub fn row<R: Working>(
             eps.to_f64()
         )));
     }
-    let x0 = initial_state(m, cfg.coords, eps, cfg.q0, cfg.p0);
+    let x0 = initial_state(m, cfg.coords, eps.clone(), cfg.q0.clone(), cfg.p0.clone());
     let at_eps = |e: Error| Error::AtEps {
         eps: eps.to_f64(),
         source: Box::new(e),
@@ -96,7 +96,10 @@ pub fn row<R: Working>(
     let tnf = cfg
         .orders
         .iter()
-        .map(|&o| nf.period(m, o, energy, momentum).map_err(at_eps))
+        .map(|&o| {
+            nf.period(m, o, energy.clone(), momentum.clone())
+                .map_err(at_eps)
+        })
         .collect::<Result<Vec<R>, Error>>()?;
     Ok(Row {
         eps,
@@ -126,7 +129,7 @@ pub fn compute<R: Working>(
     nf: &NfNumeric<R>,
     mut progress: impl FnMut(usize, usize),
 ) -> Result<Table<R>, Error> {
-    let m = Model::new(cfg.f1, cfg.f2, cfg.mu)?;
+    let m = Model::new(cfg.f1.clone(), cfg.f2.clone(), cfg.mu.clone())?;
     if cfg.eps.is_empty() {
         return Err(Error::Domain("no eps values".into()));
     }
@@ -139,14 +142,19 @@ pub fn compute<R: Working>(
         }
     }
     let mut rows = Vec::with_capacity(cfg.eps.len());
-    for (j, &eps) in cfg.eps.iter().enumerate() {
+    for (j, eps) in cfg.eps.iter().enumerate() {
         progress(j, cfg.eps.len());
-        rows.push(row(&m, cfg, nf, eps)?);
+        rows.push(row(&m, cfg, nf, eps.clone())?);
     }
     for j in 0..rows.len().saturating_sub(1) {
         for k in 0..cfg.orders.len() {
             let (a, b) = (&rows[j], &rows[j + 1]);
-            rows[j].r[k] = observed_order(a.eps, a.tnf[k] - a.t, b.eps, b.tnf[k] - b.t);
+            rows[j].r[k] = observed_order(
+                a.eps.clone(),
+                a.tnf[k].clone() - &a.t,
+                b.eps.clone(),
+                b.tnf[k].clone() - &b.t,
+            );
         }
     }
     Ok(Table {
@@ -154,4 +162,40 @@ pub fn compute<R: Working>(
         orders: cfg.orders.clone(),
         rows,
     })
+}
+
+/// `x` in another working type, through `R::DIGITS + 3` decimal digits (so within a
+/// thousandth of a unit in the last place of `R`).
+pub fn convert<R: Working, S: Working>(x: &R) -> S {
+    S::parse_decimal(&x.to_sci_n(R::DIGITS + 3)).unwrap_or_else(|| S::from_f64(f64::NAN))
+}
+
+/// The correct significant digits of table `t` measured against `reference`, the same
+/// orbits in a wider precision: the smallest `-log10 |x - x_ref| / |x_ref|` over every
+/// T/T0 and T^nf_2i/T0 of the table, rounded down to 0.1 (and at most `R::DIGITS`). The
+/// reference's own error must be far smaller (a run 64 bits wider: 19 digits more).
+pub fn correct_digits<R: Working, S: Working>(t: &Table<R>, reference: &Table<S>) -> f64 {
+    assert_eq!(t.rows.len(), reference.rows.len(), "the same eps values");
+    let mut worst = R::DIGITS as f64;
+    let mut see = |x: R, x_ref: S| {
+        let d = ((convert::<R, S>(&x) - &x_ref) / &x_ref).abs().to_f64();
+        let digits = if d == 0.0 {
+            R::DIGITS as f64
+        } else {
+            -d.log10()
+        };
+        // a NaN (a row that failed) counts as no correct digit
+        worst = if digits.is_nan() {
+            0.0
+        } else {
+            worst.min(digits)
+        };
+    };
+    for (r, w) in t.rows.iter().zip(&reference.rows) {
+        see(r.t.clone() / &t.t0, w.t.clone() / &reference.t0);
+        for (a, b) in r.tnf.iter().zip(&w.tnf) {
+            see(a.clone() / &t.t0, b.clone() / &reference.t0);
+        }
+    }
+    (worst * 10.0).floor() / 10.0
 }

@@ -307,6 +307,38 @@ impl MulAssign for DD {
     }
 }
 
+// The same operations with a borrowed right operand, for code generic over working types
+// that are not `Copy` (the multiprecision type of the period check).
+macro_rules! by_ref {
+    ($($tr:ident $f:ident $atr:ident $af:ident),*) => {$(
+        impl $tr<&DD> for DD {
+            type Output = DD;
+            #[inline]
+            fn $f(self, b: &DD) -> DD {
+                $tr::$f(self, *b)
+            }
+        }
+        impl $atr<&DD> for DD {
+            #[inline]
+            fn $af(&mut self, b: &DD) {
+                $atr::$af(self, *b)
+            }
+        }
+    )*};
+}
+by_ref!(
+    Add add AddAssign add_assign,
+    Sub sub SubAssign sub_assign,
+    Mul mul MulAssign mul_assign
+);
+impl Div<&DD> for DD {
+    type Output = DD;
+    #[inline]
+    fn div(self, b: &DD) -> DD {
+        self / *b
+    }
+}
+
 impl PartialEq for DD {
     fn eq(&self, o: &DD) -> bool {
         self.hi == o.hi && self.lo == o.lo

@@ -230,15 +230,38 @@ pub fn exact_rat(x: f64) -> Rat {
 
 /// `x` in scientific notation with `n` significant digits.
 pub fn to_sci<R: Real>(x: R, n: usize) -> String {
-    if !x.is_finite() {
-        return format!("{}", x.to_f64());
+    sci_by(&Shape::of(x), &|k| x.decimal_digits(k), n)
+}
+
+/// What the decimal writers need to know of a number besides its digits: its value as an
+/// `f64` when it is not finite (written as such), whether it is zero, its sign.
+pub struct Shape {
+    pub nonfinite: Option<f64>,
+    pub zero: bool,
+    pub negative: bool,
+}
+
+impl Shape {
+    pub fn of<R: Real>(x: R) -> Shape {
+        Shape {
+            nonfinite: (!x.is_finite()).then(|| x.to_f64()),
+            zero: x == R::zero(),
+            negative: x < R::zero(),
+        }
     }
-    if x == R::zero() {
+}
+
+/// [`to_sci`] for any number type: `digits(n)` is its [`Real::decimal_digits`].
+pub fn sci_by(x: &Shape, digits: &dyn Fn(usize) -> (Vec<u8>, i32), n: usize) -> String {
+    if let Some(v) = x.nonfinite {
+        return format!("{v}");
+    }
+    if x.zero {
         return "0".into();
     }
-    let (d, e) = x.decimal_digits(n.max(1));
+    let (d, e) = digits(n.max(1));
     let mut s = String::new();
-    if x < R::zero() {
+    if x.negative {
         s.push('-');
     }
     s.push((b'0' + d[0]) as char);
@@ -252,29 +275,34 @@ pub fn to_sci<R: Real>(x: R, n: usize) -> String {
 
 /// `x` with `decimals` digits after the decimal point, rounded.
 pub fn to_fixed<R: Real>(x: R, decimals: usize) -> String {
-    if !x.is_finite() {
-        return format!("{}", x.to_f64());
+    fixed_by(&Shape::of(x), &|k| x.decimal_digits(k), decimals)
+}
+
+/// [`to_fixed`] for any number type: `digits(n)` is its [`Real::decimal_digits`].
+pub fn fixed_by(x: &Shape, digits_of: &dyn Fn(usize) -> (Vec<u8>, i32), decimals: usize) -> String {
+    if let Some(v) = x.nonfinite {
+        return format!("{v}");
     }
-    let neg = x < R::zero();
+    let neg = x.negative;
     let mut digits: Vec<u8>;
     let mut e: i32;
-    if x == R::zero() {
+    if x.zero {
         digits = vec![0];
         e = 0;
     } else {
         // first find the exponent, then ask for exactly the digits down to 10^-decimals
-        let (_, e0) = x.decimal_digits(3);
+        let (_, e0) = digits_of(3);
         let n = e0 + 1 + decimals as i32;
         if n <= 0 {
             digits = vec![0];
             e = 0;
         } else {
-            let (d, e1) = x.decimal_digits(n as usize);
+            let (d, e1) = digits_of(n as usize);
             // rounding may carry into a new leading digit (9.99 -> 10.0): keep all the digits
             digits = d;
             e = e1;
             if e1 != e0 {
-                let (d2, e2) = x.decimal_digits((e1 + 1 + decimals as i32).max(1) as usize);
+                let (d2, e2) = digits_of((e1 + 1 + decimals as i32).max(1) as usize);
                 digits = d2;
                 e = e2;
             }
