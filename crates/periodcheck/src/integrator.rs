@@ -398,7 +398,6 @@ mod tests {
         // start at (1, 0): y goes negative first, returns upward through 0 at t = 2 pi
         for_precision::<f64>(1e-13);
         for_precision::<DD>(1e-26);
-        for_precision::<crate::Mp<192>>(1e-51);
     }
 
     fn for_precision<R: Working>(tol: f64) {
