@@ -1,5 +1,6 @@
 //! Work spread over cores gives the same bytes on one thread as on two (issue 16): scans and
-//! roots of problem files, the P_e sweep of `stability`, the spectrum sweep of `simulate`.
+//! roots of problem files, the P_e sweep of `stability`, the spectrum sweep of `simulate`, the
+//! brackets of a Lie step of the symbolic normal form.
 
 use std::process::Command;
 
@@ -98,4 +99,11 @@ fn simulate_without_timings_is_the_same_on_one_and_two_threads() {
     // the whole report, runs included, is the same bytes on one and on two threads
     assert_eq!(one, output("2"));
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_symbolic_normal_form_is_the_same_on_one_and_two_threads() {
+    let out = same_on_one_and_two_threads(&["normal-form", "--order", "10", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["order"], 10, "{out}");
 }

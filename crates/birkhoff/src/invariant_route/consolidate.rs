@@ -195,15 +195,11 @@ pub fn symbolic_fast_with(
     })
 }
 
-/// The threads of the consolidated route's brackets: `KAMNF_THREADS` when set to a positive
-/// integer (1 = serial), else the machine's parallelism, at most 2 (a Lie step has few
-/// brackets, of uneven size). The result is the same on any number of threads.
+/// The threads of the consolidated route's brackets: rayon's pool (`RAYON_NUM_THREADS=1` is
+/// serial), at most 2 (a Lie step has few brackets, of uneven size). The result is the same
+/// on any number of threads.
 pub fn threads() -> usize {
-    std::env::var("KAMNF_THREADS")
-        .ok()
-        .and_then(|s| s.trim().parse::<usize>().ok())
-        .filter(|&t| t >= 1)
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |t| t.get().min(2)))
+    rayon::current_num_threads().min(2)
 }
 
 /// The generating functions `G_k = v3 g_k` of the consolidated route as polynomials in

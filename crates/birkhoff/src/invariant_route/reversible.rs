@@ -256,43 +256,19 @@ pub fn normalize<P: EvenPoly>(parts: &[P], div_omega: impl Fn(&P) -> P) -> (Vec<
     normalize_threads(parts, div_omega, 1)
 }
 
-/// `f(x)` for every item, on up to `threads` threads, in the order of the items. Each result
-/// is computed by the same exact operations on whichever thread takes it, so the output does
-/// not depend on the number of threads. Items are taken last first (the callers list them
-/// by increasing degree, so the largest start first).
+/// `f(x)` for every item, in the order of the items: serially when `threads <= 1`, else on
+/// rayon's pool. Each result is computed by the same exact operations on whichever thread
+/// takes it, so the output does not depend on the number of threads.
 pub fn map_par<T: Sync, R: Send>(
     items: &[T],
     threads: usize,
-    f: impl Fn(&T) -> R + Sync,
+    f: impl Fn(&T) -> R + Sync + Send,
 ) -> Vec<R> {
     if threads <= 1 || items.len() <= 1 {
         return items.iter().map(f).collect();
     }
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    use std::sync::Mutex;
-    let next = AtomicUsize::new(0);
-    let slots: Vec<Mutex<Option<R>>> = items.iter().map(|_| Mutex::new(None)).collect();
-    std::thread::scope(|s| {
-        for _ in 0..threads.min(items.len()) {
-            s.spawn(|| loop {
-                let i = next.fetch_add(1, Ordering::Relaxed);
-                if i >= items.len() {
-                    break;
-                }
-                let idx = items.len() - 1 - i;
-                let r = f(&items[idx]);
-                *slots[idx].lock().expect("no thread panicked") = Some(r);
-            });
-        }
-    });
-    slots
-        .into_iter()
-        .map(|m| {
-            m.into_inner()
-                .expect("no thread panicked")
-                .expect("every item was taken")
-        })
-        .collect()
+    use rayon::prelude::*;
+    items.par_iter().map(f).collect()
 }
 
 /// [`normalize`] with the brackets of each Lie step (one per degree) on up to `threads`
