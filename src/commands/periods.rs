@@ -91,7 +91,7 @@ pub struct Args {
     /// f64 13.6 against dd, dd 27.1 for T/T0 against a 128-bit run; tests/periods_digits.rs)
     #[arg(long, default_value = "f64", value_parser = parse_precision)]
     pub precision: Precision,
-    /// Also integrate the same orbits in a wider precision (f64: dd; dd: 192 bits; b bits:
+    /// Also integrate the same orbits in a wider precision (f64: dd; dd: 128 bits; b bits:
     /// b + 64) and state the correct digits of this run measured against it
     #[arg(long)]
     pub check_digits: bool,
@@ -572,7 +572,7 @@ pub fn run(a: &Args) -> Result<Outcome, String> {
     let h = &nf.h;
     let text = match a.precision {
         Precision::F64 => run_in::<f64, DD>(a, &orders, h)?,
-        Precision::Dd => run_in::<DD, Mp<192>>(a, &orders, h)?,
+        Precision::Dd => run_in::<DD, Mp<128>>(a, &orders, h)?,
         Precision::Bits(128) => run_in::<Mp<128>, Mp<192>>(a, &orders, h)?,
         Precision::Bits(192) => run_in::<Mp<192>, Mp<256>>(a, &orders, h)?,
         Precision::Bits(256) => run_in::<Mp<256>, Mp<320>>(a, &orders, h)?,
