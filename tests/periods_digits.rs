@@ -29,15 +29,7 @@ fn digits_against_reference(json: &str) -> f64 {
     let mut worst = f64::INFINITY;
     for (j, r) in rows.iter().enumerate() {
         let approx = r["t_over_t0"].as_f64().unwrap();
-        let text = json
-            .split("\"t_over_t0\": ")
-            .nth(j + 1)
-            .unwrap()
-            .split([',', '\n'])
-            .next()
-            .unwrap()
-            .trim()
-            .to_string();
+        let text = t_over_t0_text(json, j);
         assert!((approx - text.parse::<f64>().unwrap()).abs() < 1e-15);
         let d = decimal_diff(&text, REFERENCE[j]) / text.parse::<f64>().unwrap();
         worst = worst.min(-d.abs().log10());
@@ -140,19 +132,23 @@ fn precision_takes_a_number_of_bits() {
     ]);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["precision"], "128");
-    let text = out
-        .split("\"t_over_t0\": ")
-        .nth(1)
-        .unwrap()
-        .split([',', '\n'])
-        .next()
-        .unwrap()
-        .trim()
-        .to_string();
+    let text = t_over_t0_text(&out, 0);
     let d = -(decimal_diff(&text, REFERENCE[0]).abs().log10());
     assert!(d > 33.0, "{text}: {d}");
     for bad in ["100", "abc", "0", "1e3", "f32"] {
         let err = assert_one_line_error(&["periods", "--precision", bad]);
         assert!(err.contains("--precision"), "{bad}: {err}");
     }
+}
+
+/// The `j`-th `t_over_t0` of a JSON output exactly as written (every digit, not as an f64).
+fn t_over_t0_text(json: &str, j: usize) -> String {
+    json.split("\"t_over_t0\": ")
+        .nth(j + 1)
+        .unwrap()
+        .split([',', '\n'])
+        .next()
+        .unwrap()
+        .trim()
+        .to_string()
 }
